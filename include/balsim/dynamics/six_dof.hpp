@@ -1,0 +1,105 @@
+// balsim — the 6-DOF right-hand side: one pure state-vector function (SM 1081 §2.3).
+//
+// `SixDof` owns the immutable models built from a validated Vehicle and implements
+// OdeSystem::rhs as a const function of (t, y, branch). `evaluate()` computes every
+// derived quantity of a flight point (forces, moments, angles, mass properties,
+// atmosphere) — the rhs and the output writers both call it, so what is written is
+// exactly what was integrated.
+//
+// Formulations (A1.2 item 1, NOROL):
+//   General       F_B, full inertia tensor:  m(v̇ + ω×v) = A + T + m L_BI g   (2.3,13)/(2.3,16)
+//                 I ω̇ = M_A + M_T − İ ω − ω × (I ω)                          (2.3,15)/(2.3,17)
+//   Axisymmetric  F_B, principal axes (products dropped), (2.3,23) — (2.3,23a) is printed with
+//                 (I_xx − I_yy); the listing (HCA = (XIZ−XIY)·Q·R) and Euler's equations have
+//                 (I_zz − I_yy): we use the latter.
+//   Nonrolling    F_B' (does not roll; ω_B' = (0, q', r')), (2.3,28–31), with the spin p and the
+//                 roll angle σ of F_B about x relative to F_B' (σ̇ = p) carried so that forces can be
+//                 evaluated on the real body. Unlike the printed (2.3,29b–c), which drop them, the
+//                 gyroscopic terms ∓ I_xx p r', ± I_xx p q' are kept: ḣ + ω_B' × h = M with
+//                 h = (I_xx p, I_yy q', I_yy r'). So the three formulations agree on an axisymmetric
+//                 vehicle (tested); the 1983 form is available in the legacy loop only.
+// Kinematics: ṙ_I = L_BIᵀ v_B (2.3,19); attitude by quaternion q̇ = ½ q ⊗ (0, ω) or Euler rates
+// (2.3,20)/(2.3,31). Launcher constraint (2.7) per LaunchMode (physics/launcher.hpp).
+// Propellant: ṁ_prop,i = −flow_i(t) (2.5,4); flows are functions of t only (propulsion.hpp).
+#pragma once
+
+#include <array>
+#include <memory>
+
+#include "balsim/dynamics/state_layout.hpp"
+#include "balsim/integrators/ode_system.hpp"
+#include "balsim/model/vehicle.hpp"
+#include "balsim/physics/aerodynamics.hpp"
+#include "balsim/physics/atmosphere.hpp"
+#include "balsim/physics/frames.hpp"
+#include "balsim/physics/gravity.hpp"
+#include "balsim/physics/launcher.hpp"
+#include "balsim/physics/mass_properties.hpp"
+#include "balsim/physics/propulsion.hpp"
+#include "balsim/physics/wind.hpp"
+
+namespace balsim {
+
+inline constexpr std::size_t kMaxStages = 10;
+
+/// Everything known about one flight point. SI units; frames in the names.
+struct FlightPoint {
+  double t = 0.0;
+  LaunchMode mode = LaunchMode::Free;
+  Vec3 r_I = Vec3::Zero();          ///< cg position, F_I [m]
+  double altitude_m = 0.0;          ///< above sea level [m]
+  double height_m = 0.0;            ///< above the launch point [m]
+  Vec3 v_I = Vec3::Zero();          ///< ground velocity, F_I [m/s]
+  Vec3 v_B = Vec3::Zero();          ///< ground velocity, F_B (body) [m/s]
+  Vec3 w_B = Vec3::Zero();          ///< body rates (p, q, r), F_B [rad/s]
+  Mat3 L_BI = Mat3::Identity();     ///< body attitude, F_I → F_B
+  EulerAngles euler;                ///< body Euler angles [rad]
+  Vec3 airspeed_B = Vec3::Zero();   ///< V_B = v_B − L_BI W_I [m/s]
+  Vec3 wind_I = Vec3::Zero();       ///< [m/s]
+  AtmosphereState atm{};
+  double gravity_mps2 = 0.0;
+  double rail_s_m = 0.0;            ///< distance along the rail (2.7,3) [m]
+  AeroOutput aero;
+  ThrustOutput thrust;
+  MassProperties mass;
+  std::array<double, kMaxStages> flow_kgps{};  ///< propellant flow per stage
+  double udot_free = 0.0;           ///< free axial acceleration before the rail clamp [m/s²]
+  Vec3 force_B = Vec3::Zero();      ///< total external force incl. gravity, F_B [N]
+  Vec3 moment_B = Vec3::Zero();     ///< total moment about the cg, F_B [N·m]
+  Vec3 accel_I = Vec3::Zero();      ///< cg acceleration in F_I [m/s²]
+};
+
+class SixDof final : public OdeSystem {
+ public:
+  /// Validates `v` (throws InputError) and builds the models. The vehicle is copied.
+  explicit SixDof(const Vehicle& v);
+
+  std::size_t size() const override { return layout_.size; }
+  void rhs(double t, ConstVec y, Vec ydot, const Branch& branch) const override;
+  void project(Vec y) const override;
+
+  /// All derived quantities at (t, y) on `branch`; fills ydot when non-empty.
+  void evaluate(double t, ConstVec y, const Branch& branch, FlightPoint& fp, Vec ydot = {}) const;
+
+  /// Initial state vector and launch mode (Held / Sliding / Free) from the vehicle's launch spec.
+  std::vector<double> initial_state() const;
+  LaunchMode initial_mode() const;
+
+  const Vehicle& vehicle() const noexcept { return vehicle_; }
+  const StateLayout& layout() const noexcept { return layout_; }
+  const Propulsion& propulsion() const noexcept { return *propulsion_; }
+  const MassModel& mass_model() const noexcept { return *mass_; }
+  const Atmosphere& atmosphere() const noexcept { return atmosphere_; }
+
+ private:
+  Vehicle vehicle_;
+  StateLayout layout_;
+  Atmosphere atmosphere_;
+  Gravity gravity_;
+  Wind wind_;
+  Aerodynamics aero_;
+  std::unique_ptr<MassModel> mass_;
+  std::unique_ptr<Propulsion> propulsion_;
+};
+
+}  // namespace balsim

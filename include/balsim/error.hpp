@@ -1,0 +1,73 @@
+// balsim — error types shared by every layer.
+//   InputError  : bad input (file, line, column, key path, what was expected) → exit 2
+//   SolverError : an integrator failed (call, flag, t, reason)                → exit 3
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+namespace balsim {
+
+/// Bad input. `what()` is the full message "file:line:col: key: problem (expected …)".
+class InputError : public std::runtime_error {
+ public:
+  InputError(std::string file, int line, int column, std::string key, std::string problem)
+      : std::runtime_error(format(file, line, column, key, problem)),
+        file_(std::move(file)), line_(line), column_(column), key_(std::move(key)) {}
+  /// Error without a source location (e.g. a check on a programmatically built Vehicle).
+  InputError(std::string key, std::string problem)
+      : InputError("", 0, 0, std::move(key), std::move(problem)) {}
+
+  const std::string& file() const noexcept { return file_; }
+  int line() const noexcept { return line_; }
+  int column() const noexcept { return column_; }
+  const std::string& key() const noexcept { return key_; }
+
+ private:
+  static std::string format(const std::string& file, int line, int column,
+                            const std::string& key, const std::string& problem) {
+    std::string s;
+    if (!file.empty()) {
+      s.append(file);
+      if (line > 0) {
+        s.append(":").append(std::to_string(line));
+        s.append(":").append(std::to_string(column));
+      }
+      s.append(": ");
+    }
+    if (!key.empty()) s.append(key).append(": ");
+    s.append(problem);
+    return s;
+  }
+  std::string file_;
+  int line_, column_;
+  std::string key_;
+};
+
+/// A model was asked for a value outside the range where it is defined (e.g. the
+/// atmosphere below −5 km or above 86 km). Inside CVODE this is a *recoverable* rhs
+/// failure (trial states of a too-large step can be out of range; CVODE retries with a
+/// smaller step); anywhere else it ends the run with its message.
+class OutOfModelRange : public std::domain_error {
+ public:
+  using std::domain_error::domain_error;
+};
+
+/// Integrator failure: names the call, the return flag and the time.
+class SolverError : public std::runtime_error {
+ public:
+  SolverError(std::string call, int flag, double t, const std::string& reason)
+      : std::runtime_error(call + " failed with flag " + std::to_string(flag) + " at t = " +
+                           std::to_string(t) + " s: " + reason),
+        call_(std::move(call)), flag_(flag), t_(t) {}
+  const std::string& call() const noexcept { return call_; }
+  int flag() const noexcept { return flag_; }
+  double t() const noexcept { return t_; }
+
+ private:
+  std::string call_;
+  int flag_;
+  double t_;
+};
+
+}  // namespace balsim

@@ -1,0 +1,126 @@
+// balsim — the one ODE-system interface every integrator (CVODE, RK4, legacy) serves.
+//
+// A problem is y' = f(t, y; branch) on [t0, t_end] with
+//   * known-time discontinuities (`TimeEvent`): ignition, burnout, thrust-table
+//     breakpoints. Integrators that honour them stop exactly there and restart
+//     (CVODE: CVodeSetStopTime + CVodeReInit; RK4 with alignment: shortened steps).
+//   * state events (`StateEvent`): named, directional zero crossings g(t, y) = 0
+//     (rail clearance, apogee, termination altitude), located by root finding, each
+//     with a handler that maps the state (and discrete mode) before to after.
+//
+// `Branch` makes one-sided evaluation exact: between two consecutive discontinuity
+// times every time-tabulated input is one smooth piece; the integrator passes the
+// midpoint of the current segment as `Branch::t` so that an evaluation at the segment's
+// end uses that segment's piece (the left limit), never the next one. `Branch::mode` is
+// the discrete mode (e.g. "on the launcher") that only event handlers change.
+// With Branch::t = NaN the function is evaluated at t itself (straddling steps).
+#pragma once
+
+#include <cmath>
+#include <cstddef>
+#include <functional>
+#include <limits>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace balsim {
+
+using ConstVec = std::span<const double>;
+using Vec = std::span<double>;
+
+struct Branch {
+  double t = std::numeric_limits<double>::quiet_NaN();  ///< selects piecewise branches; NaN → t
+  int mode = 0;                                          ///< discrete mode set by event handlers
+  double select(double t_eval) const noexcept { return std::isnan(t) ? t_eval : t; }
+};
+
+class OdeSystem {
+ public:
+  virtual ~OdeSystem() = default;
+  virtual std::size_t size() const = 0;
+  /// ydot = f(t, y; branch). Must be a pure function: no hidden state, may throw.
+  virtual void rhs(double t, ConstVec y, Vec ydot, const Branch& branch) const = 0;
+  /// Projection back onto the constraint manifold (e.g. normalise the attitude
+  /// quaternion). Called by integrators after accepted steps / at restarts, never inside rhs.
+  virtual void project(Vec /*y*/) const {}
+};
+
+enum class Direction : int { Rising = 1, Falling = -1, Either = 0 };
+
+/// Maps the state (and discrete mode) just before an event to the state just after.
+using EventHandler = std::function<void(double t, Vec y, int& mode)>;
+
+struct StateEvent {
+  std::string name;
+  Direction direction = Direction::Either;     ///< Rising: g goes from < 0 to ≥ 0
+  std::function<double(double t, ConstVec y, int mode)> g;
+  bool terminal = false;                       ///< stop the integration when it fires
+  EventHandler handler;                        ///< optional
+};
+
+struct TimeEvent {
+  double t = 0.0;
+  std::string name;          ///< empty → a silent breakpoint (no row in the output)
+  bool terminal = false;
+  EventHandler handler;      ///< optional
+};
+
+/// One thing the integrator reports to the recorder.
+enum class RecordKind { Initial, Sample, Event, Final };
+
+struct Record {
+  RecordKind kind;
+  double t;
+  ConstVec y;
+  int mode;
+  const std::string* event_name;  ///< non-null for RecordKind::Event
+};
+
+using Recorder = std::function<void(const Record&)>;
+
+struct Problem {
+  const OdeSystem* system = nullptr;
+  std::vector<double> y0;
+  int mode0 = 0;
+  double t0 = 0.0;
+  double t_end = 0.0;                   ///< final time (time limit); reaching it is not an error
+  std::vector<TimeEvent> time_events;   ///< any order; integrators sort them
+  std::vector<StateEvent> state_events;
+  double sample_dt = 0.0;               ///< output grid t0 + k·sample_dt (0 → no samples)
+  /// For fixed-step methods: is any motor burning on the step that starts at t
+  /// (picks dt_burn vs dt_coast). Empty → always the coast step.
+  std::function<bool(double t)> burning;
+};
+
+struct SolverStats {
+  long steps = 0;
+  long rhs_evals = 0;
+  long error_test_failures = 0;
+  long nonlinear_iterations = 0;
+  long nonlinear_convergence_failures = 0;
+  long root_evals = 0;
+  long restarts = 0;      ///< stops at discontinuities / events followed by re-initialisation
+  double wall_time_s = 0.0;
+  double max_projection = 0.0;  ///< largest correction applied by OdeSystem::project
+};
+
+enum class Status { Ok, TerminalEvent, SolverFailure };
+
+struct EventHit {
+  std::string name;
+  double t;
+  std::vector<double> y;
+};
+
+struct IntegrationResult {
+  Status status = Status::Ok;
+  std::string message;           ///< failure reason, or the terminal event's name
+  double t_final = 0.0;
+  std::vector<double> y_final;
+  int mode_final = 0;
+  std::vector<EventHit> events;  ///< in time order
+  SolverStats stats;
+};
+
+}  // namespace balsim

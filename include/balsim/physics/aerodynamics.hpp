@@ -1,0 +1,55 @@
+// balsim — quasi-steady aerodynamic model (SM 1081 §2.4, (2.4,1)–(2.4,13)).
+//
+// Inputs are the airspeed vector in F_B (V_B = V_E,B − L_BI W_I, (2.4,4)), body rates,
+// air density and speed of sound, the current cg in F_R and the plume factors of the
+// burning stage (TCCD, TCCL, TCCP; A1.2 items 68–70). Outputs: force and moment about the
+// cg in F_B [N, N·m].
+//   α = atan2(w, u)          (2.4,6a)  — atan2, not atan: correct for u < 0 (tumbling, tail wind)
+//   β = atan2(v, √(u²+w²))   (2.4,6b)
+//   X = −C_D q S                                   (2.4,1a), C_D·FXCD·TCCD
+//   Y_nom = −C_Nβ β q S,  Z_nom = −C_Nα α q S       (2.4,1b–c), C_yβ = −C_Nβ, C_zα = −C_Nα (listing)
+//   pseudo fin: ΔY = q S (C_yα,fin α_fin + C_y0,fin), ΔZ = q S (C_zα,fin α_fin + C_z0,fin)  (2.4,9–12)
+//   moments (2.4,13) as exact cross products r × F about the actual cg:
+//     nominal force at the centre of pressure (x_ac, 0, 0)_R, pseudo-fin force at (x_ac,fin, 0, 0)_R,
+//     r_B = L_BR (p_R − cg_R); damping L += C_lp p q S b²/(2V), M += C_mq q (…), N += C_nr r (…)
+//     written as ¼ ρ V S b² so that V → 0 is finite (no division by V); fin cant L += C_lδ δ q S b.
+// Per-radian coefficients throughout. At V = 0 every force and moment is exactly zero.
+#pragma once
+
+#include "balsim/model/vehicle.hpp"
+#include "balsim/physics/frames.hpp"
+
+namespace balsim {
+
+struct AeroInput {
+  Vec3 airspeed_B = Vec3::Zero();  ///< V_B [m/s]
+  Vec3 w_B = Vec3::Zero();         ///< (p, q, r) [rad/s]
+  double density = 0.0;            ///< ρ [kg/m³]
+  double sound_speed = 340.0;      ///< a [m/s]
+  Vec3 cg_R = Vec3::Zero();        ///< current cg, F_R [m]
+  double plume_drag = 1.0, plume_normal = 1.0, plume_cp = 1.0;
+};
+
+struct AeroOutput {
+  double V = 0.0, mach = 0.0, qbar = 0.0;   ///< [m/s], [-], [Pa]
+  double alpha = 0.0, beta = 0.0;           ///< [rad]
+  double cd = 0.0, cn_alpha = 0.0, cn_beta = 0.0, xcp_m = 0.0;  ///< values used (factors applied)
+  double drag_N = 0.0;                      ///< −X [N]
+  Vec3 force_B = Vec3::Zero();              ///< [N]
+  Vec3 moment_B = Vec3::Zero();             ///< about the cg [N·m]
+};
+
+class Aerodynamics {
+ public:
+  explicit Aerodynamics(const AeroSpec& spec);
+  void evaluate(const AeroInput& in, AeroOutput& out) const noexcept;
+  /// True when the pseudo fin contributes (C_Lα,fin ≠ 0).
+  bool has_pseudo_fin() const noexcept { return spec_.pf_cl_alpha != 0.0; }
+  const AeroSpec& spec() const noexcept { return spec_; }
+
+ private:
+  AeroSpec spec_;
+  double cy_alpha_fin_, cz_alpha_fin_, cy0_fin_, cz0_fin_, sin_pf_, cos_pf_;
+};
+
+}  // namespace balsim

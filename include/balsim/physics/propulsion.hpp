@@ -1,0 +1,141 @@
+// balsim — rocket motor thrust, propellant flow and thrust forces/moments in F_B.
+//
+// Model: DRES SM 1081 §2.5 (2.5,4), §2.6 (2.6,1a–c), Appendix 2 (A2,1)–(A2,9), A1.2 items
+// 46–70, listing statements 300–331. Units SI: s, N, kg, kg/s, m, N·m.
+//
+// Conventions (every motor of stage i, motor type k = stage.motor_type):
+//   * Table time τ = (t − t_ig)/CTHRT. Thrust per motor T = CTHR · T_table(τ), T_table
+//     piecewise linear, starting at τ = 0. The stage burns for t_ig ≤ t < t_bo with the
+//     burnout time t_bo = t_ig + CTHRT · τ_last; a failed stage never burns.
+//   * Propellant flow per motor ṁ = T_table(τ)/(Isp · g0 · CTHRT), g0 = kIspG0 (2.5,4), as
+//     in the listing (statement after 304, OCR-corrected: WTSD = −THR/(CTHR·SPIMP·CTHRT)).
+//     The propellant consumed over the burn, ∫ṁ dt = ∫T_table dτ/(Isp g0), is therefore
+//     independent of CTHR and CTHRT: CTHR is an off-nominal thrust factor at NOMINAL
+//     propellant consumption (the delivered specific impulse is CTHR·Isp), CTHRT stretches
+//     the burn at the same total propellant.
+//   * Never negative propellant: if ∫T_table dτ/(Isp g0) exceeds the loaded propellant,
+//     flow stops at the exhaustion time t_ex (the exact root of the piecewise-quadratic
+//     cumulative consumption) while the thrust keeps following the table to t_bo; if it is
+//     smaller, the remainder stays in the motor after burnout. warnings() lists every motor
+//     type for which the two disagree by more than 1 %.
+//   * "flow" is always the positive consumption rate: d(propellant)/dt = −flow.
+//
+// One-sided evaluation: every function taking (t_branch, t) chooses the on/off state, the
+// table segment and the exhaustion state from t_branch and evaluates that linear piece at t
+// (also slightly outside the piece). The integrator passes the midpoint of the current
+// interval between two discontinuity_times() as t_branch, so that an evaluation at the
+// interval's end sees the left limit. A t_branch exactly on a discontinuity gets the piece
+// to its right; t_branch = NaN means t_branch = t (Branch::select).
+//
+// Forces and moments (evaluate): per motor F_B = T e_B (A2,4); about the cg
+//   M_B = r_B × F_B + TORQL · T · e_B,   r_B = L_RB (p_thrust,R − cg_R), L_RB = diag(−1, 1, −1),
+// i.e. (A2,6)–(A2,9) as an exact cross product plus (A2,5). This INCLUDES the roll moment
+// from thrust offset (A2,9a) that the listing drops (it has only TORQL in L), and lateral
+// thrust and thrust moments for every motor count (the listing has them only for 1-motor
+// stages, where its CFY/CFZ/CFM/CFN apply).
+//
+// Everything is computed in the constructor; the query functions allocate nothing (except
+// discontinuity_times() and the constructor) and the object is immutable.
+#pragma once
+
+#include <cstddef>
+#include <span>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "balsim/model/vehicle.hpp"
+#include "balsim/physics/motor_layout.hpp"
+
+namespace balsim {
+
+/// One stage at one time: totals over the stage's motors.
+struct StageState {
+  double thrust_N = 0.0;   ///< Σ motors CTHR·T_table(τ) [N]
+  double flow_kgps = 0.0;  ///< Σ motors propellant consumption rate (≥ 0) [kg/s]
+  bool burning = false;    ///< t_ig ≤ t_branch < t_bo and not failed
+};
+
+struct ThrustOutput {
+  Eigen::Vector3d force_B = Eigen::Vector3d::Zero();   ///< (X_T, Y_T, Z_T) (A2,4) [N]
+  Eigen::Vector3d moment_B = Eigen::Vector3d::Zero();  ///< (L_T, M_T, N_T) about the cg (2.6,1) [N·m]
+  double thrust_N = 0.0;     ///< Σ |T| over burning motors [N]
+  bool any_burning = false;
+  /// TCCD, TCCL, TCCP of the most recently ignited burning stage (ties: the last listed);
+  /// 1 when nothing burns.
+  double plume_drag = 1.0, plume_normal = 1.0, plume_cp = 1.0;
+};
+
+class Propulsion {
+ public:
+  /// Throws InputError (key `stages[i]…` / `motor_types[k]…`) for a bad motor type index or
+  /// motor count, a thrust table with < 2 points, not starting at 0, not strictly increasing
+  /// or with negative thrust, Isp ≤ 0, CTHRT ≤ 0, CTHR < 0 or negative propellant.
+  explicit Propulsion(const Vehicle& v);
+
+  std::size_t stage_count() const noexcept { return stages_.size(); }
+
+  /// Thrust and flow of stage i (see "One-sided evaluation"). Throws std::out_of_range.
+  StageState stage_at(std::size_t i, double t_branch, double t) const;
+
+  /// Total thrust force and moment about cg_R (F_R position of the cg [m]) in F_B.
+  /// flow_per_stage: empty, or ≥ stage_count() entries that receive each stage's flow
+  /// [kg/s] (std::invalid_argument if too short). No allocation.
+  void evaluate(double t_branch, double t, const Eigen::Vector3d& cg_R, ThrustOutput& out,
+                std::span<double> flow_per_stage) const;
+
+  /// Every ignition, burnout, exhaustion and table breakpoint t_ig + CTHRT·τ_k of the
+  /// non-failed stages, sorted; times closer than 1e-12·max(1, |t|) are merged (the first kept).
+  std::vector<double> discontinuity_times() const;
+
+  /// +inf for a failed stage (it never ignites).
+  double ignition_time(std::size_t i) const;
+  /// t_ig + CTHRT·τ_last; +inf for a failed stage.
+  double burnout_time(std::size_t i) const;
+  /// Time at which the propellant runs out before burnout; +inf if it never does.
+  double exhaustion_time(std::size_t i) const;
+  /// Any stage burning at t (t_ig ≤ t < t_bo).
+  bool burning(double t) const noexcept;
+
+  /// Impulse the stage's motors deliver over the burn, n·CTHR·CTHRT·∫T_table dτ [N·s]; 0 if failed.
+  double total_impulse(std::size_t i) const;
+  /// Propellant the stage's motors consume over the burn, n·min(m_loaded, ∫T_table dτ/(Isp g0))
+  /// [kg]; 0 if failed.
+  double propellant_consumed(std::size_t i) const;
+  /// Loaded propellant of the stage (all motors) [kg].
+  double loaded_propellant(std::size_t i) const;
+  /// Closed-form propellant left in stage i at time t [kg] (the integral of the flow);
+  /// continuous in t, so no branch argument.
+  double propellant_remaining(std::size_t i, double t) const;
+
+  /// Geometry of stage i's motors.
+  const StageLayout& layout(std::size_t i) const;
+
+  /// Human-readable mismatch warnings (loaded propellant vs ∫T_table dτ/(Isp g0) > 1 %).
+  const std::vector<std::string>& warnings() const noexcept { return warnings_; }
+
+ private:
+  struct StageData {
+    StageLayout layout;
+    std::vector<double> tau;         ///< table times τ_k [s]
+    std::vector<double> thrust;      ///< T_table(τ_k) [N]
+    std::vector<double> slope;       ///< segment slopes [N/s], size n−1
+    std::vector<double> cum;         ///< ∫_0^τ_k T_table dτ [N·s]
+    double n_motors = 1.0;
+    double cthr = 1.0, cthrt = 1.0, isp_g0 = 1.0;
+    double m_loaded = 0.0;           ///< per motor [kg]
+    double t_ig = 0.0, t_bo = 0.0, t_ex = 0.0;
+    double plume_drag = 1.0, plume_normal = 1.0, plume_cp = 1.0;
+    bool failed = false;
+  };
+  const StageData& at(std::size_t i) const;
+  /// Table thrust of stage s on the branch t_branch, evaluated at t; false if not burning.
+  static bool table_thrust(const StageData& s, double t_branch, double t, double& T_table,
+                           bool& flowing) noexcept;
+
+  std::vector<StageData> stages_;
+  std::vector<std::string> warnings_;
+};
+
+}  // namespace balsim

@@ -1,0 +1,94 @@
+// balsim — one flight: builds the Problem (events, discontinuities) for a SixDof system,
+// runs the chosen integrator, and collects the trajectory table, the event log and the
+// summary quantities.
+//
+// Known-time discontinuities (TimeEvents, stop times): every stage ignition
+// ("ignition:<stage>"), burnout ("burnout:<stage>"), propellant exhaustion
+// ("propellant_exhausted:<stage>", handler sets the stage's propellant to exactly 0) and
+// every thrust-table breakpoint (silent).
+// State events (root finding, directional): "liftoff" (Held → Sliding on the rail, free u̇
+// rises through 0), "rail_exit" (s − s_G rises through 0, (2.7,3)), "apogee" (ż_I rises through
+// 0: climbing → descending), "termination" (height above launch falls through ALTST; terminal).
+// The time limit TSTOP ends the run with status "time_limit".
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "balsim/dynamics/six_dof.hpp"
+#include "balsim/integrators/ode_system.hpp"
+#include "balsim/integrators/settings.hpp"
+
+namespace balsim {
+
+struct RunOptions {
+  IntegratorKind integrator = IntegratorKind::Cvode;
+  CvodeSettings cvode;
+  Rk4Settings rk4{0.0, 0.0, true};  ///< dt_burn/dt_coast ≤ 0 → the vehicle file's DEL2/DEL1
+  double sample_dt = 0.0;   ///< 0 → the vehicle file's sample_dt_s
+};
+
+/// One column of the trajectory table.
+struct Column {
+  std::string name;
+  std::string unit;
+};
+
+/// The trajectory table's columns (names and units), in order.
+const std::vector<Column>& trajectory_columns();
+
+/// Fills one trajectory row from a flight point (same order as trajectory_columns()).
+void trajectory_row(const FlightPoint& fp, const Vehicle& v, std::vector<double>& row);
+
+struct EventRecord {
+  std::string name;
+  double t_s = 0.0;
+  double altitude_m = 0.0;   ///< above sea level
+  double speed_mps = 0.0;    ///< ground speed
+  double mach = 0.0;
+};
+
+struct StageSummary {
+  std::string name;
+  bool failed = false;
+  double ignition_time_s = 0.0;
+  std::optional<double> burnout_time_s, burnout_speed_mps, burnout_altitude_m, burnout_mach;
+};
+
+struct FlightSummary {
+  std::string status;  ///< "ok" (termination altitude reached), "time_limit", "solver_failure"
+  std::string message;
+  double range_m = 0.0, cross_range_m = 0.0;
+  double apogee_m = 0.0, apogee_above_launch_m = 0.0, apogee_time_s = 0.0;
+  bool apogee_from_event = false;  ///< false → no apogee event; the maximum over recorded rows
+  double flight_time_s = 0.0;
+  double impact_speed_mps = 0.0;
+  double max_mach = 0.0, max_mach_time_s = 0.0;
+  double max_qbar_pa = 0.0, max_qbar_time_s = 0.0;
+  std::optional<double> rail_exit_time_s, rail_exit_speed_mps;
+  std::optional<double> liftoff_time_s;
+  double initial_mass_kg = 0.0, final_mass_kg = 0.0, propellant_loaded_kg = 0.0;
+  std::vector<StageSummary> stages;
+};
+
+struct FlightResult {
+  std::vector<std::vector<double>> rows;  ///< trajectory table (trajectory_columns())
+  std::vector<std::string> row_event;     ///< per row: the event's name, empty for samples
+  std::vector<EventRecord> events;
+  FlightSummary summary;
+  IntegrationResult integration;
+  std::vector<std::string> warnings;
+  std::vector<double> y_final;
+};
+
+/// Builds the integration problem (exposed for tests, benchmarks and other studies).
+Problem make_problem(const SixDof& sys, double sample_dt);
+
+/// Runs one flight. Never throws for a solver failure (status "solver_failure", rows kept);
+/// throws InputError for an invalid vehicle and propagates exceptions from the model.
+FlightResult simulate(const SixDof& sys, const RunOptions& opt);
+
+const char* integrator_name(IntegratorKind k);
+
+}  // namespace balsim

@@ -1,0 +1,228 @@
+#include "balsim/dynamics/six_dof.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "balsim/error.hpp"
+
+namespace balsim {
+
+namespace {
+
+/// Rotation about x by σ: components in F_B' → F_B (F_B is F_B' rolled by σ).
+Mat3 roll_BBp(double sigma) {
+  const double c = std::cos(sigma), s = std::sin(sigma);
+  Mat3 L;
+  L << 1, 0, 0,
+       0, c, s,
+       0, -s, c;
+  return L;
+}
+
+}  // namespace
+
+SixDof::SixDof(const Vehicle& v)
+    : vehicle_(v),
+      layout_(StateLayout::make(v.sim.attitude, v.sim.formulation, v.stages.size())),
+      atmosphere_(v.atmosphere),
+      gravity_(v.gravity),
+      wind_(v.wind),
+      aero_(v.aero) {
+  validate(vehicle_);
+  if (vehicle_.stages.size() > kMaxStages)
+    throw InputError("stages", "at most " + std::to_string(kMaxStages) + " stages (A1.2 item 54)");
+  mass_ = std::make_unique<MassModel>(vehicle_);
+  propulsion_ = std::make_unique<Propulsion>(vehicle_);
+  if (vehicle_.sim.formulation == Formulation::Nonrolling && !mass_->is_axisymmetric(1e-9))
+    throw InputError("simulation.formulation",
+                     "'nonrolling' (F_B', NOROL = 1) needs axisymmetric mass and inertia (A1.4.4): "
+                     "cg on the axis, no products of inertia, I_yy = I_zz; use 'general'");
+  if (vehicle_.sim.formulation == Formulation::Axisymmetric && !mass_->is_axisymmetric(1e-9))
+    throw InputError("simulation.formulation",
+                     "'axisymmetric' (NOROL = 0) needs axisymmetric mass and inertia (A1.4.4); use 'general'");
+}
+
+std::vector<double> SixDof::initial_state() const {
+  const auto& L = vehicle_.launch;
+  std::vector<double> y(layout_.size, 0.0);
+  y[layout_.r_I + 0] = L.x0_m;
+  y[layout_.r_I + 1] = L.y0_m;
+  y[layout_.r_I + 2] = 0.0;
+  y[layout_.v_B + 0] = L.u0_mps;
+  y[layout_.v_B + 1] = L.v0_mps;
+  y[layout_.v_B + 2] = L.w0_mps;
+  y[layout_.w_B + 0] = L.p0_radps;
+  y[layout_.w_B + 1] = L.q0_radps;
+  y[layout_.w_B + 2] = L.r0_radps;
+  const EulerAngles e{L.phi0_rad, L.theta0_rad, L.psi0_rad};
+  if (layout_.attitude == AttitudeRep::Quaternion) {
+    const Quat q = quat_from_euler(e);
+    y[layout_.att + 0] = q.w();
+    y[layout_.att + 1] = q.x();
+    y[layout_.att + 2] = q.y();
+    y[layout_.att + 3] = q.z();
+  } else {
+    y[layout_.att + 0] = e.phi;
+    y[layout_.att + 1] = e.theta;
+    y[layout_.att + 2] = e.psi;
+  }
+  // F_B and F_B' coincide initially (§2.2): σ(0) = 0.
+  for (std::size_t i = 0; i < layout_.n_stages; ++i) {
+    const auto& st = vehicle_.stages[i];
+    y[layout_.m_prop + i] = vehicle_.motor_types[st.motor_type].propellant_mass_kg * st.motor_count;
+  }
+  return y;
+}
+
+LaunchMode SixDof::initial_mode() const {
+  if (vehicle_.launch.rail_length_m <= 0.0) return LaunchMode::Free;
+  FlightPoint fp;
+  const auto y = initial_state();
+  Branch b;
+  b.mode = static_cast<int>(LaunchMode::Held);
+  evaluate(0.0, y, b, fp);
+  return fp.udot_free > 0.0 ? LaunchMode::Sliding : LaunchMode::Held;
+}
+
+void SixDof::project(Vec y) const {
+  if (layout_.attitude != AttitudeRep::Quaternion) return;
+  double n2 = 0.0;
+  for (std::size_t i = 0; i < 4; ++i) n2 += y[layout_.att + i] * y[layout_.att + i];
+  const double inv = 1.0 / std::sqrt(n2);
+  for (std::size_t i = 0; i < 4; ++i) y[layout_.att + i] *= inv;
+}
+
+void SixDof::rhs(double t, ConstVec y, Vec ydot, const Branch& branch) const {
+  FlightPoint fp;
+  evaluate(t, y, branch, fp, ydot);
+}
+
+void SixDof::evaluate(double t, ConstVec y, const Branch& branch, FlightPoint& fp, Vec ydot) const {
+  const StateLayout& S = layout_;
+  const Formulation form = vehicle_.sim.formulation;
+  const bool nonrolling = form == Formulation::Nonrolling;
+  const double tb = branch.select(t);
+  fp.t = t;
+  fp.mode = static_cast<LaunchMode>(branch.mode);
+
+  // --- state, in the formulation's frame F_F (F_B, or F_B' when non-rolling) ---
+  fp.r_I = Vec3(y[S.r_I], y[S.r_I + 1], y[S.r_I + 2]);
+  const Vec3 v_F(y[S.v_B], y[S.v_B + 1], y[S.v_B + 2]);
+  const Vec3 w_F(y[S.w_B], y[S.w_B + 1], y[S.w_B + 2]);
+  Mat3 L_FI;
+  EulerAngles e_F;
+  Eigen::Vector4d q_IF;
+  if (S.attitude == AttitudeRep::Quaternion) {
+    q_IF = Eigen::Vector4d(y[S.att], y[S.att + 1], y[S.att + 2], y[S.att + 3]);
+    L_FI = dcm_IB_from_quat(q_IF).transpose();
+  } else {
+    e_F = EulerAngles{y[S.att], y[S.att + 1], y[S.att + 2]};
+    L_FI = dcm_BI(e_F);
+  }
+  const double sigma = S.has_roll ? y[S.roll] : 0.0;
+  const Mat3 L_BF = nonrolling ? roll_BBp(sigma) : Mat3::Identity();
+
+  // --- body-frame quantities (the real, rolling body) ---
+  fp.L_BI = L_BF * L_FI;
+  fp.euler = euler_from_dcm(fp.L_BI);
+  fp.v_B = L_BF * v_F;
+  fp.w_B = L_BF * w_F;  // non-rolling: ω_body = (p, q', r') in F_B' components, rotated to F_B
+  fp.v_I = L_FI.transpose() * v_F;                                           // (2.3,18)–(2.3,19)
+  fp.altitude_m = vehicle_.launch.altitude_m - fp.r_I.z();
+  fp.height_m = -fp.r_I.z();
+  fp.rail_s_m = rail_distance(vehicle_.launch, fp.r_I);
+
+  // --- environment (2.8), (2.9) ---
+  fp.atm = atmosphere_.at(fp.altitude_m);
+  fp.gravity_mps2 = gravity_.at(fp.altitude_m);
+  fp.wind_I = wind_.at_I(fp.altitude_m);
+  fp.airspeed_B = airspeed_B(fp.L_BI, fp.v_B, fp.wind_I);                    // (2.8,1), (2.4,4)
+
+  // --- propulsion flows, mass properties (2.5), thrust (2.6, A2) ---
+  const std::size_t ns = S.n_stages;
+  std::array<double, kMaxStages> mp{};
+  for (std::size_t i = 0; i < ns; ++i) mp[i] = std::max(0.0, y[S.m_prop + i]);
+  for (std::size_t i = 0; i < ns; ++i) fp.flow_kgps[i] = propulsion_->stage_at(i, tb, t).flow_kgps;
+  mass_->evaluate(std::span<const double>(mp.data(), ns), std::span<const double>(fp.flow_kgps.data(), ns),
+                  fp.mass);
+  propulsion_->evaluate(tb, t, fp.mass.cg_R, fp.thrust, std::span<double>(fp.flow_kgps.data(), ns));
+
+  // --- aerodynamics (2.4) ---
+  AeroInput ai;
+  ai.airspeed_B = fp.airspeed_B;
+  ai.w_B = fp.w_B;
+  ai.density = fp.atm.density_kgpm3;
+  ai.sound_speed = fp.atm.sound_speed_mps;
+  ai.cg_R = fp.mass.cg_R;
+  ai.plume_drag = fp.thrust.plume_drag;
+  ai.plume_normal = fp.thrust.plume_normal;
+  ai.plume_cp = fp.thrust.plume_cp;
+  aero_.evaluate(ai, fp.aero);
+
+  const double m = fp.mass.mass_kg;
+  const Vec3 g_B = fp.L_BI.col(2) * fp.gravity_mps2;                         // L_BI (0, 0, g)ᵀ
+  fp.force_B = fp.aero.force_B + fp.thrust.force_B + m * g_B;                // (2.3,9)
+  fp.moment_B = fp.aero.moment_B + fp.thrust.moment_B;                       // (2.3,11)
+
+  // --- equations of motion in F_F ---
+  const Mat3 L_FB = L_BF.transpose();
+  const Vec3 F_F = L_FB * fp.force_B;
+  const Vec3 M_F = L_FB * fp.moment_B;
+  Vec3 vdot = Vec3::Zero(), wdot = Vec3::Zero();
+  const Mat3& I = fp.mass.inertia_B;
+  const Mat3& Id = fp.mass.inertia_dot_B;
+  switch (form) {
+    case Formulation::General: {
+      vdot = F_F / m - w_F.cross(v_F);                                       // (2.3,16)
+      const Vec3 rhs_w = M_F - Id * w_F - w_F.cross(I * w_F);               // (2.3,15)/(2.3,17)
+      wdot = I.inverse() * rhs_w;
+      break;
+    }
+    case Formulation::Axisymmetric: {
+      vdot = F_F / m - w_F.cross(v_F);                                       // (2.3,16)
+      const double p = w_F.x(), q = w_F.y(), r = w_F.z();
+      const double Ixx = I(0, 0), Iyy = I(1, 1), Izz = I(2, 2);
+      wdot.x() = (M_F.x() - Id(0, 0) * p - (Izz - Iyy) * q * r) / Ixx;      // (2.3,23a), see header
+      wdot.y() = (M_F.y() - Id(1, 1) * q - (Ixx - Izz) * p * r) / Iyy;      // (2.3,23b)
+      wdot.z() = (M_F.z() - Id(2, 2) * r - (Iyy - Ixx) * p * q) / Izz;      // (2.3,23c)
+      break;
+    }
+    case Formulation::Nonrolling: {
+      const double p = w_F.x(), q = w_F.y(), r = w_F.z();
+      const double u = v_F.x(), v = v_F.y(), w = v_F.z();
+      vdot.x() = F_F.x() / m - q * w + r * v;                                // (2.3,28a)
+      vdot.y() = F_F.y() / m - r * u;                                        // (2.3,28b)
+      vdot.z() = F_F.z() / m + q * u;                                        // (2.3,28c)
+      const double Ixx = I(0, 0), Iyy = 0.5 * (I(1, 1) + I(2, 2));
+      const double Ixxd = Id(0, 0), Iyyd = 0.5 * (Id(1, 1) + Id(2, 2));
+      wdot.x() = (M_F.x() - Ixxd * p) / Ixx;                                 // (2.3,29a)
+      wdot.y() = (M_F.y() - Iyyd * q - Ixx * p * r) / Iyy;                   // (2.3,29b) + gyroscopic
+      wdot.z() = (M_F.z() - Iyyd * r + Ixx * p * q) / Iyy;                   // (2.3,29c) + gyroscopic
+      break;
+    }
+  }
+  fp.udot_free = vdot.x();
+  apply_rail_constraint(fp.mode, vdot, wdot);                                // (2.7,1)
+  // cg acceleration in F_I: d/dt(L_IF v_F) = L_IF (v̇_F + ω_frame × v_F).
+  const Vec3 w_frame = nonrolling ? Vec3(0.0, w_F.y(), w_F.z()) : w_F;
+  fp.accel_I = L_FI.transpose() * (vdot + w_frame.cross(v_F));
+
+  if (ydot.empty()) return;
+  for (int k = 0; k < 3; ++k) {
+    ydot[S.r_I + k] = fp.v_I[k];                                             // (2.3,19)
+    ydot[S.v_B + k] = vdot[k];
+    ydot[S.w_B + k] = wdot[k];
+  }
+  if (S.attitude == AttitudeRep::Quaternion) {
+    const Eigen::Vector4d qd = quat_rate(q_IF, w_frame);
+    for (int k = 0; k < 4; ++k) ydot[S.att + k] = qd[k];
+  } else {
+    const Vec3 ed = euler_rates(e_F, w_frame);                               // (2.3,20) / (2.3,31)
+    for (int k = 0; k < 3; ++k) ydot[S.att + k] = ed[k];
+  }
+  if (S.has_roll) ydot[S.roll] = w_F.x();                                    // σ̇ = p
+  for (std::size_t i = 0; i < ns; ++i)
+    ydot[S.m_prop + i] = -fp.flow_kgps[i];  // (2.5,4); flow is 0 after exhaustion (a time event)
+}
+
+}  // namespace balsim

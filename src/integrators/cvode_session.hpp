@@ -1,0 +1,166 @@
+// balsim — private: the CVODE callbacks, their user data and the Session that owns every
+// SUNDIALS object of one run. Included only by cvode_integrator.cpp.
+#pragma once
+
+#include <algorithm>
+#include <exception>
+#include <string>
+#include <vector>
+
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
+
+#include "balsim/error.hpp"
+#include "balsim/integrators/ode_system.hpp"
+#include "balsim/integrators/settings.hpp"
+#include "sundials_handles.hpp"
+
+namespace balsim::detail {
+
+/// CVODE user data: everything the callbacks need, nothing they own.
+struct CallbackData {
+  const OdeSystem* sys = nullptr;
+  const std::vector<StateEvent>* events = nullptr;
+  std::size_t n = 0;
+  Branch branch;                 ///< current segment's branch (t) and discrete mode
+  std::exception_ptr error;      ///< first exception thrown by a callback
+  std::string message;           ///< last CVODE error message (for SolverError)
+  std::string range_message;     ///< last recoverable OutOfModelRange message from the rhs
+};
+
+extern "C" {
+// After a callback has thrown, every later call fails at once without calling user code.
+// This "sticky" failure matters: CVODE 6.4 treats an rhs failure inside the nonlinear
+// solver as a convergence failure and retries with smaller steps; failing every retry
+// makes it give up after its maxncf (10) attempts at one step instead of
+// creeping up to the throwing time until max_steps.
+static int cvode_rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
+  auto* cb = static_cast<CallbackData*>(user);
+  if (cb->error) return -1;
+  try {
+    cb->sys->rhs(t, ConstVec(N_VGetArrayPointer(y), cb->n), Vec(N_VGetArrayPointer(ydot), cb->n),
+                 cb->branch);
+    return 0;
+  } catch (const OutOfModelRange& e) {
+    // Recoverable: a trial state outside a model's range; CVODE retries with a smaller step.
+    // Kept so that a final failure can say why.
+    try {
+      cb->range_message = e.what();
+    } catch (...) {
+    }
+    return 1;
+  } catch (...) {
+    if (!cb->error) cb->error = std::current_exception();
+    return -1;  // unrecoverable
+  }
+}
+
+static int cvode_roots(sunrealtype t, N_Vector y, sunrealtype* gout, void* user) {
+  auto* cb = static_cast<CallbackData*>(user);
+  if (cb->error) return -1;
+  try {
+    const ConstVec ys(N_VGetArrayPointer(y), cb->n);
+    const auto& ev = *cb->events;
+    for (std::size_t i = 0; i < ev.size(); ++i) gout[i] = ev[i].g(t, ys, cb->branch.mode);
+    return 0;
+  } catch (...) {
+    if (!cb->error) cb->error = std::current_exception();
+    return -1;
+  }
+}
+
+static void cvode_error_handler(int code, const char* /*module*/, const char* /*function*/,
+                                char* msg, void* user) {
+  // Warnings (code > 0) are dropped; errors are kept for the SolverError text.
+  if (code >= 0 || msg == nullptr) return;
+  try {
+    static_cast<CallbackData*>(user)->message = msg;
+  } catch (...) {  // out of memory: the flag name alone will have to do
+  }
+}
+}  // extern "C"
+
+inline void validate_settings(const CvodeSettings& s) {
+  const bool bdf = s.method == CvodeSettings::Method::Bdf;
+  if (!(s.rtol > 0.0)) throw InputError("cvode.rtol", "must be > 0");
+  if (!(s.atol >= 0.0)) throw InputError("cvode.atol", "must be >= 0");
+  if (s.max_steps <= 0) throw InputError("cvode.max_steps", "must be > 0");
+  if (!(s.h_init >= 0.0)) throw InputError("cvode.h_init", "must be >= 0 (0 = automatic)");
+  if (!(s.h_max >= 0.0)) throw InputError("cvode.h_max", "must be >= 0 (0 = unlimited)");
+  if (s.max_order < 0 || s.max_order > (bdf ? 5 : 12))
+    throw InputError("cvode.max_order", bdf ? "must be in 0..5 for BDF" : "must be in 0..12 for Adams");
+}
+
+/// Owns every SUNDIALS object of one run. Members are destroyed in reverse order, so the
+/// CVODE memory goes first and the context last.
+class Session {
+ public:
+  Session(const CvodeSettings& s, CallbackData& cb, double t0, ConstVec y0, int n_roots)
+      : n_(static_cast<sunindextype>(y0.size())) {
+    SUNContext raw_ctx = nullptr;
+    check(SUNContext_Create(nullptr, &raw_ctx), "SUNContext_Create", t0);
+    ctx_.reset(raw_ctx);
+    y_.reset(require(N_VNew_Serial(n_, ctx_.get()), "N_VNew_Serial", t0));
+    std::copy(y0.begin(), y0.end(), N_VGetArrayPointer(y_.get()));
+    const bool bdf = s.method == CvodeSettings::Method::Bdf;
+    mem_.reset(require(CVodeCreate(bdf ? CV_BDF : CV_ADAMS, ctx_.get()), "CVodeCreate", t0));
+    void* m = mem_.get();
+    check(CVodeSetErrHandlerFn(m, cvode_error_handler, &cb), "CVodeSetErrHandlerFn", t0);
+    check(CVodeInit(m, cvode_rhs, t0, y_.get()), "CVodeInit", t0, cb.message);
+    check(CVodeSStolerances(m, s.rtol, s.atol), "CVodeSStolerances", t0, cb.message);
+    check(CVodeSetUserData(m, &cb), "CVodeSetUserData", t0);
+    check(CVodeSetMaxNumSteps(m, s.max_steps), "CVodeSetMaxNumSteps", t0, cb.message);
+    if (s.h_init > 0.0) check(CVodeSetInitStep(m, s.h_init), "CVodeSetInitStep", t0);
+    if (s.h_max > 0.0) check(CVodeSetMaxStep(m, s.h_max), "CVodeSetMaxStep", t0, cb.message);
+    if (s.max_order > 0) check(CVodeSetMaxOrd(m, s.max_order), "CVodeSetMaxOrd", t0, cb.message);
+    if (bdf) {
+      A_.reset(require(SUNDenseMatrix(n_, n_, ctx_.get()), "SUNDenseMatrix", t0));
+      ls_.reset(require(SUNLinSol_Dense(y_.get(), A_.get(), ctx_.get()), "SUNLinSol_Dense", t0));
+      check(CVodeSetLinearSolver(m, ls_.get(), A_.get()), "CVodeSetLinearSolver", t0, cb.message,
+            FlagFamily::LinearSolver);
+    } else {
+      nls_.reset(require(SUNNonlinSol_FixedPoint(y_.get(), 0, ctx_.get()),
+                                 "SUNNonlinSol_FixedPoint", t0));
+      check(CVodeSetNonlinearSolver(m, nls_.get()), "CVodeSetNonlinearSolver", t0, cb.message);
+    }
+    if (n_roots > 0) {
+      check(CVodeRootInit(m, n_roots, cvode_roots), "CVodeRootInit", t0, cb.message);
+      std::vector<int> dir;
+      for (const auto& e : *cb.events) dir.push_back(static_cast<int>(e.direction));
+      check(CVodeSetRootDirection(m, dir.data()), "CVodeSetRootDirection", t0, cb.message);
+      check(CVodeSetNoInactiveRootWarn(m), "CVodeSetNoInactiveRootWarn", t0);
+    }
+  }
+  void* mem() const noexcept { return mem_.get(); }
+  N_Vector y() const noexcept { return y_.get(); }
+  Vec state() const noexcept { return Vec(N_VGetArrayPointer(y_.get()), static_cast<std::size_t>(n_)); }
+
+  /// Adds CVODE's counters to `st`. CVodeReInit zeroes the integrator's counters, but the
+  /// linear solver's are zeroed only by the next CVode call; so nothing is added unless
+  /// CVode has evaluated the rhs since the last (re)initialisation (no double counting
+  /// when two restarts follow each other at one time).
+  void harvest(SolverStats& st, bool bdf) const {
+    long v = 0;
+    void* m = mem_.get();
+    if (CVodeGetNumRhsEvals(m, &v) != CV_SUCCESS || v == 0) return;
+    st.rhs_evals += v;
+    if (CVodeGetNumSteps(m, &v) == CV_SUCCESS) st.steps += v;
+    if (bdf && CVodeGetNumLinRhsEvals(m, &v) == CVLS_SUCCESS) st.rhs_evals += v;
+    if (CVodeGetNumErrTestFails(m, &v) == CV_SUCCESS) st.error_test_failures += v;
+    if (CVodeGetNumNonlinSolvIters(m, &v) == CV_SUCCESS) st.nonlinear_iterations += v;
+    if (CVodeGetNumNonlinSolvConvFails(m, &v) == CV_SUCCESS) st.nonlinear_convergence_failures += v;
+    if (CVodeGetNumGEvals(m, &v) == CV_SUCCESS) st.root_evals += v;
+  }
+
+ private:
+  sunindextype n_;
+  ContextOwner ctx_;
+  VectorOwner y_;
+  MatrixOwner A_;
+  LinearSolverOwner ls_;
+  NonlinearSolverOwner nls_;
+  CvodeMemOwner mem_;
+};
+
+}  // namespace balsim::detail

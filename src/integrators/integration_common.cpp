@@ -1,0 +1,76 @@
+#include "integration_common.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace balsim::detail {
+
+void validate_problem(const Problem& p) {
+  if (p.system == nullptr) throw std::invalid_argument("integrator: Problem::system is null");
+  if (p.y0.size() != p.system->size())
+    throw std::invalid_argument("integrator: y0 has " + std::to_string(p.y0.size()) +
+                                " components, the system " + std::to_string(p.system->size()));
+  if (p.system->size() == 0) throw std::invalid_argument("integrator: empty system");
+  if (!std::isfinite(p.t0) || !std::isfinite(p.t_end) || !(p.t_end >= p.t0))
+    throw std::invalid_argument("integrator: need finite t0 <= t_end");
+  if (!(p.sample_dt >= 0.0)) throw std::invalid_argument("integrator: sample_dt < 0");
+  for (const auto& e : p.state_events)
+    if (!e.g) throw std::invalid_argument("integrator: state event '" + e.name + "' has no g");
+  for (const auto& e : p.time_events)
+    if (!std::isfinite(e.t))
+      throw std::invalid_argument("integrator: time event '" + e.name + "' at non-finite t");
+}
+
+std::vector<const TimeEvent*> sorted_time_events(const Problem& p) {
+  std::vector<const TimeEvent*> out;
+  for (const auto& e : p.time_events)
+    if (e.t >= p.t0 && e.t <= p.t_end) out.push_back(&e);
+  std::stable_sort(out.begin(), out.end(),
+                   [](const TimeEvent* a, const TimeEvent* b) { return a->t < b->t; });
+  return out;
+}
+
+double same_time_tolerance(double a, double b) noexcept {
+  return 8.0 * std::numeric_limits<double>::epsilon() *
+         std::max({std::abs(a), std::abs(b), 1.0});
+}
+
+SampleGrid::SampleGrid(double t0, double t_end, double dt) : t0_(t0), t_end_(t_end), dt_(dt) {
+  if (dt > 0.0) k_max_ = static_cast<long>(std::floor((t_end - t0) / dt + 1e-9));
+}
+
+double SampleGrid::next() const noexcept {
+  return std::min(t0_ + static_cast<double>(k_) * dt_, t_end_);
+}
+
+void Emitter::record(RecordKind kind, double t, ConstVec y, int mode) const {
+  if (rec_) rec_(Record{kind, t, y, mode, nullptr});
+}
+
+void Emitter::event(const std::string& name, double t, ConstVec y, int mode) const {
+  hits_.push_back(EventHit{name, t, std::vector<double>(y.begin(), y.end())});
+  if (rec_) rec_(Record{RecordKind::Event, t, y, mode, &name});
+}
+
+double project_measured(const OdeSystem& sys, Vec y, Vec scratch) {
+  std::copy(y.begin(), y.end(), scratch.begin());
+  sys.project(y);
+  double s = 0.0;
+  for (std::size_t i = 0; i < y.size(); ++i) s += (y[i] - scratch[i]) * (y[i] - scratch[i]);
+  return std::sqrt(s);
+}
+
+bool crosses(Direction d, double g_lo, double g_hi) noexcept {
+  const bool rising = g_lo < 0.0 && g_hi >= 0.0;
+  const bool falling = g_lo > 0.0 && g_hi <= 0.0;
+  switch (d) {
+    case Direction::Rising: return rising;
+    case Direction::Falling: return falling;
+    case Direction::Either: return rising || falling;
+  }
+  return false;
+}
+
+}  // namespace balsim::detail

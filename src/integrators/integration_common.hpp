@@ -1,0 +1,62 @@
+// balsim — private helpers shared by the CVODE and RK4 integrators (no SUNDIALS here):
+// problem validation, the sorted time-event list, the sample grid, the record/event
+// emitter and the measured projection.
+#pragma once
+
+#include <cstddef>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "balsim/integrators/ode_system.hpp"
+
+namespace balsim::detail {
+
+/// Throws std::invalid_argument if the problem is malformed (null system, y0 size,
+/// non-finite or reversed times, negative sample_dt, an event without g).
+void validate_problem(const Problem& p);
+
+/// Time events with t0 <= t <= t_end, stably sorted by time (input order kept for ties).
+std::vector<const TimeEvent*> sorted_time_events(const Problem& p);
+
+/// Two times closer than this are the same instant (a few ulps of the larger one).
+double same_time_tolerance(double a, double b) noexcept;
+
+/// The output grid t0 + k·dt, k = 1 … k_max, with k_max·dt <= t_end − t0 up to a
+/// relative 1e-9 of dt (so 0.1·100 lands on 10); a grid time beyond t_end by such a
+/// rounding excess is clamped to t_end. dt <= 0 → empty grid.
+class SampleGrid {
+ public:
+  SampleGrid(double t0, double t_end, double dt);
+  bool done() const noexcept { return k_ > k_max_; }
+  double next() const noexcept;  ///< time of the next sample (requires !done())
+  void advance() noexcept { ++k_; }
+  long count() const noexcept { return k_max_; }
+
+ private:
+  double t0_, t_end_, dt_;
+  long k_ = 1, k_max_ = 0;
+};
+
+/// Sends records to the (possibly empty) recorder and collects the EventHits.
+class Emitter {
+ public:
+  Emitter(const Recorder& rec, std::vector<EventHit>& hits) : rec_(rec), hits_(hits) {}
+  void record(RecordKind kind, double t, ConstVec y, int mode) const;
+  void event(const std::string& name, double t, ConstVec y, int mode) const;
+
+ private:
+  const Recorder& rec_;
+  std::vector<EventHit>& hits_;
+};
+
+/// Applies sys.project to y and returns the Euclidean norm of the correction;
+/// `scratch` (size of y) receives the state before projection.
+double project_measured(const OdeSystem& sys, Vec y, Vec scratch);
+
+/// Does the event's sign change g_lo → g_hi count as a crossing in its direction?
+/// Rising: g_lo < 0 and g_hi >= 0; Falling: g_lo > 0 and g_hi <= 0; Either: one of them.
+/// g_lo == 0 never starts a crossing (an event whose g is identically 0 never fires).
+bool crosses(Direction d, double g_lo, double g_hi) noexcept;
+
+}  // namespace balsim::detail

@@ -1,0 +1,129 @@
+#include "balsim/io/output.hpp"
+
+#include <fmt/format.h>
+
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+#include <unistd.h>
+
+namespace balsim {
+
+namespace fs = std::filesystem;
+
+void write_file_atomic(const fs::path& path, const std::string& content) {
+  if (path.has_parent_path()) fs::create_directories(path.parent_path());
+  const fs::path tmp = path.string() + ".tmp." + std::to_string(::getpid());
+  {
+    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
+    if (!f) throw std::runtime_error("cannot open " + tmp.string() + " for writing");
+    f.write(content.data(), static_cast<std::streamsize>(content.size()));
+    f.flush();
+    if (!f) {
+      f.close();
+      fs::remove(tmp);
+      throw std::runtime_error("write to " + tmp.string() + " failed");
+    }
+  }
+  std::error_code ec;
+  fs::rename(tmp, path, ec);
+  if (ec) {
+    fs::remove(tmp);
+    throw std::runtime_error("cannot rename " + tmp.string() + " to " + path.string() + ": " + ec.message());
+  }
+}
+
+std::string trajectory_csv(const FlightResult& r) {
+  std::string s;
+  const auto& cols = trajectory_columns();
+  for (std::size_t i = 0; i < cols.size(); ++i)
+    s += fmt::format("{}{} [{}]", i ? "," : "", cols[i].name, cols[i].unit);
+  s += ",event\n";
+  // Event rows carry the event name in the last column ("start"/"end" for the first and last row).
+  for (std::size_t k = 0; k < r.rows.size(); ++k) {
+    const auto& row = r.rows[k];
+    for (std::size_t i = 0; i < row.size(); ++i) s += fmt::format("{}{:.17g}", i ? "," : "", row[i]);
+    s += "," + (k < r.row_event.size() ? r.row_event[k] : std::string()) + "\n";
+  }
+  return s;
+}
+
+std::string events_csv(const FlightResult& r) {
+  std::string s = "event,t [s],altitude [m],speed [m/s],mach [-]\n";
+  for (const auto& e : r.events)
+    s += fmt::format("{},{:.17g},{:.17g},{:.17g},{:.17g}\n", e.name, e.t_s, e.altitude_m, e.speed_mps, e.mach);
+  return s;
+}
+
+nlohmann::json summary_json(const Vehicle& v, const FlightResult& r) {
+  using nlohmann::json;
+  const auto& s = r.summary;
+  auto opt = [](const std::optional<double>& x) { return x ? json(*x) : json(nullptr); };
+  json j;
+  j["vehicle"] = v.name;
+  j["vehicle_file"] = v.source;
+  j["status"] = s.status;
+  j["message"] = s.message;
+  j["range_m"] = s.range_m;
+  j["cross_range_m"] = s.cross_range_m;
+  j["apogee_m"] = s.apogee_m;
+  j["apogee_above_launch_m"] = s.apogee_above_launch_m;
+  j["apogee_time_s"] = s.apogee_time_s;
+  j["apogee_located_by_event"] = s.apogee_from_event;
+  j["flight_time_s"] = s.flight_time_s;
+  j["impact_speed_mps"] = s.impact_speed_mps;
+  j["max_mach"] = s.max_mach;
+  j["max_mach_time_s"] = s.max_mach_time_s;
+  j["max_qbar_pa"] = s.max_qbar_pa;
+  j["max_qbar_time_s"] = s.max_qbar_time_s;
+  j["maxima_note"] = "max_mach and max_qbar are maxima over the written rows (samples and events)";
+  j["liftoff_time_s"] = opt(s.liftoff_time_s);
+  j["rail_exit_time_s"] = opt(s.rail_exit_time_s);
+  j["rail_exit_speed_mps"] = opt(s.rail_exit_speed_mps);
+  j["initial_mass_kg"] = s.initial_mass_kg;
+  j["final_mass_kg"] = s.final_mass_kg;
+  j["propellant_loaded_kg"] = s.propellant_loaded_kg;
+  json stages = json::array();
+  for (const auto& st : s.stages)
+    stages.push_back({{"name", st.name}, {"failed", st.failed}, {"ignition_time_s", st.ignition_time_s},
+                      {"burnout_time_s", opt(st.burnout_time_s)}, {"burnout_speed_mps", opt(st.burnout_speed_mps)},
+                      {"burnout_altitude_m", opt(st.burnout_altitude_m)}, {"burnout_mach", opt(st.burnout_mach)}});
+  j["stages"] = stages;
+  const auto& st = r.integration.stats;
+  j["solver_statistics"] = {{"steps", st.steps}, {"rhs_evals", st.rhs_evals},
+                            {"error_test_failures", st.error_test_failures},
+                            {"nonlinear_iterations", st.nonlinear_iterations},
+                            {"nonlinear_convergence_failures", st.nonlinear_convergence_failures},
+                            {"root_evals", st.root_evals}, {"restarts", st.restarts},
+                            {"wall_time_s", st.wall_time_s}, {"max_projection", st.max_projection}};
+  j["warnings"] = r.warnings;
+  return j;
+}
+
+std::string summary_text(const Vehicle& v, const FlightResult& r) {
+  const auto& s = r.summary;
+  std::string t = fmt::format("balsim: {} — status {}{}\n", v.name, s.status, s.message.empty() ? "" : " (" + s.message + ")");
+  t += fmt::format("  range            {:14.4f} m      cross range {:12.4f} m\n", s.range_m, s.cross_range_m);
+  t += fmt::format("  apogee           {:14.4f} m ASL  ({:.4f} m above launch) at {:.4f} s\n", s.apogee_m,
+                   s.apogee_above_launch_m, s.apogee_time_s);
+  t += fmt::format("  flight time      {:14.4f} s      impact speed {:11.4f} m/s\n", s.flight_time_s, s.impact_speed_mps);
+  t += fmt::format("  max Mach         {:14.4f}        at {:.4f} s\n", s.max_mach, s.max_mach_time_s);
+  t += fmt::format("  max dyn pressure {:14.1f} Pa     at {:.4f} s\n", s.max_qbar_pa, s.max_qbar_time_s);
+  if (s.rail_exit_time_s)
+    t += fmt::format("  rail exit        {:14.4f} s      at {:.4f} m/s\n", *s.rail_exit_time_s, *s.rail_exit_speed_mps);
+  for (const auto& st : s.stages) {
+    if (st.failed) { t += fmt::format("  stage {:<10} FAILED (never ignites)\n", st.name); continue; }
+    if (st.burnout_time_s)
+      t += fmt::format("  stage {:<10} burnout {:9.4f} s  {:10.3f} m/s  Mach {:6.3f}  {:10.2f} m ASL\n", st.name,
+                       *st.burnout_time_s, *st.burnout_speed_mps, *st.burnout_mach, *st.burnout_altitude_m);
+  }
+  t += fmt::format("  mass             {:.6f} kg → {:.6f} kg (propellant loaded {:.6f} kg)\n", s.initial_mass_kg,
+                   s.final_mass_kg, s.propellant_loaded_kg);
+  const auto& st = r.integration.stats;
+  t += fmt::format("  solver: {} steps, {} rhs evaluations, {} error-test failures, {} restarts, {:.3f} ms\n",
+                   st.steps, st.rhs_evals, st.error_test_failures, st.restarts, st.wall_time_s * 1e3);
+  for (const auto& w : r.warnings) t += "  warning: " + w + "\n";
+  return t;
+}
+
+}  // namespace balsim

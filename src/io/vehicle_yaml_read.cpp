@@ -1,0 +1,254 @@
+// balsim — YAML vehicle file → Vehicle (docs/vehicle-format.md).
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+
+#include "balsim/io/vehicle_yaml.hpp"
+#include "vehicle_yaml_sections.hpp"
+#include "yaml_reader.hpp"
+
+namespace balsim {
+
+double deg_to_rad(double deg) { return deg * (std::numbers::pi / 180.0); }
+
+using detail::MapReader;
+using detail::Rows;
+using detail::YamlContext;
+
+Cylindrical read_point(MapReader& parent, const std::string& key) {
+  static const std::vector<std::string> kPointKeys{"x_m", "r_m", "phi_deg"};
+  auto m = parent.map(key, kPointKeys, true);
+  Cylindrical c;
+  c.x_m = m->number("x_m", std::nullopt, "an x position in F_R, rearward from the nose [m]");
+  c.r_m = m->number("r_m", 0.0, "a radial distance from the axis [m]");
+  c.phi_rad = m->angle("phi_deg", 0.0, "an angle about the axis [deg]");
+  return c;
+}
+
+namespace {
+
+void read_simulation(MapReader& top, SimulationSpec& s) {
+  auto m = top.map("simulation", {"formulation", "attitude", "t_stop_s", "alt_stop_m",
+                                  "sample_dt_s", "dt_burn_s", "dt_coast_s"}, false);
+  if (!m) return;
+  s.formulation = static_cast<Formulation>(
+      m->choice("formulation", {"general", "axisymmetric", "nonrolling"}, 0));
+  s.attitude = static_cast<AttitudeRep>(m->choice("attitude", {"quaternion", "euler"}, 0));
+  s.t_stop_s = m->number("t_stop_s", s.t_stop_s, "a time [s]");
+  s.alt_stop_m = m->number("alt_stop_m", s.alt_stop_m, "a height above the launch point [m]");
+  s.sample_dt_s = m->number("sample_dt_s", s.sample_dt_s, "an output interval [s]");
+  s.dt_burn_s = m->number("dt_burn_s", s.dt_burn_s, "a step [s]");
+  s.dt_coast_s = m->number("dt_coast_s", s.dt_coast_s, "a step [s]");
+}
+
+void read_launch(MapReader& top, LaunchSpec& l) {
+  auto m = top.map("launch", {"rail_length_m", "x_m", "y_m", "altitude_m", "u_mps", "v_mps",
+                              "w_mps", "elevation_deg", "azimuth_deg", "roll_deg", "p_dps",
+                              "q_dps", "r_dps"}, true);
+  l.rail_length_m = m->number("rail_length_m", 0.0, "a rail length [m]");
+  l.x0_m = m->number("x_m", 0.0, "a position [m]");
+  l.y0_m = m->number("y_m", 0.0, "a position [m]");
+  l.altitude_m = m->number("altitude_m", 0.0, "an altitude above sea level [m]");
+  l.u0_mps = m->number("u_mps", 0.0, "a velocity [m/s]");
+  l.v0_mps = m->number("v_mps", 0.0, "a velocity [m/s]");
+  l.w0_mps = m->number("w_mps", 0.0, "a velocity [m/s]");
+  l.theta0_rad = m->angle("elevation_deg", std::nullopt, "an elevation angle [deg]");
+  l.psi0_rad = m->angle("azimuth_deg", 0.0, "an azimuth angle [deg]");
+  l.phi0_rad = m->angle("roll_deg", 0.0, "a roll angle [deg]");
+  l.p0_radps = m->angle("p_dps", 0.0, "a roll rate [deg/s]");
+  l.q0_radps = m->angle("q_dps", 0.0, "a pitch rate [deg/s]");
+  l.r0_radps = m->angle("r_dps", 0.0, "a yaw rate [deg/s]");
+}
+
+void read_environment(MapReader& top, Vehicle& v) {
+  auto m = top.map("environment", {"atmosphere", "atmosphere_deviations", "gravity", "g0_mps2",
+                                   "earth_radius_m", "wind"}, false);
+  if (!m) return;
+  v.atmosphere.model = static_cast<AtmosphereModel>(m->choice("atmosphere", {"us1976", "legacy1962"}, 0));
+  for (const auto& r : m->rows("atmosphere_deviations", {"alt_m", "dT_pct", "dp_pct"}, 0)) {
+    v.atmosphere.dev_alt_m.push_back(r[0]);
+    v.atmosphere.dev_temperature_pct.push_back(r[1]);
+    v.atmosphere.dev_pressure_pct.push_back(r[2]);
+  }
+  v.gravity.model = static_cast<GravityModel>(m->choice("gravity", {"inverse_square", "constant"}, 0));
+  v.gravity.g0_mps2 = m->number("g0_mps2", v.gravity.g0_mps2, "an acceleration [m/s^2]");
+  v.gravity.r_earth_m = m->number("earth_radius_m", v.gravity.r_earth_m, "a radius [m]");
+  for (const auto& r : m->rows("wind", {"alt_m", "w1_mps", "w2_mps", "w3_mps"}, 0)) {
+    v.wind.alt_m.push_back(r[0]);
+    v.wind.w1_mps.push_back(r[1]);
+    v.wind.w2_mps.push_back(r[2]);
+    v.wind.w3_mps.push_back(r[3]);
+  }
+}
+
+void read_mach_table(MapReader& aero, AeroSpec& a) {
+  auto t = aero.map("mach_table", {"columns", "rows"}, true);
+  YamlContext& ctx = t->ctx();
+  const std::vector<std::string> known{"mach", "cd", "cn_alpha", "cn_beta", "xcp_m"};
+  if (!t->has("columns")) t->missing("columns", "a list naming the columns, e.g. [" + detail::join(known) + "]");
+  const YAML::Node cols = t->value("columns");
+  if (!cols.IsSequence()) t->fail("columns", "expected a list of column names from: " + detail::join(known));
+  std::vector<std::string> names;
+  for (std::size_t i = 0; i < cols.size(); ++i) {
+    const std::string c = cols[i].IsScalar() ? cols[i].Scalar() : "";
+    const std::string key = t->display("columns") + "[" + std::to_string(i) + "]";
+    if (std::find(known.begin(), known.end(), c) == known.end()) {
+      const std::string near = detail::closest(c, known);
+      ctx.fail(cols[i].Mark(), key, "unknown column '" + c + "'" +
+                                         (near.empty() ? "" : " (did you mean '" + near + "'?)") +
+                                         "; expected one of: " + detail::join(known));
+    }
+    if (std::find(names.begin(), names.end(), c) != names.end())
+      ctx.fail(cols[i].Mark(), key, "column '" + c + "' given twice; expected each column once");
+    names.push_back(c);
+  }
+  for (const char* need : {"mach", "cd", "cn_alpha", "xcp_m"})
+    if (std::find(names.begin(), names.end(), need) == names.end())
+      t->fail("columns", std::string("no '") + need + "' column; expected columns mach, cd, "
+                         "cn_alpha, xcp_m and optionally cn_beta");
+  if (!t->has("rows")) t->missing("rows", "a list of rows [" + detail::join(names) + "]");
+  const Rows rows = t->rows("rows", names, 2);
+  auto col = [&](const char* name) {
+    std::vector<double> out;
+    const auto it = std::find(names.begin(), names.end(), name);
+    if (it == names.end()) return out;
+    for (const auto& r : rows) out.push_back(r[static_cast<std::size_t>(it - names.begin())]);
+    return out;
+  };
+  a.mach = col("mach");
+  a.cd = col("cd");
+  a.cn_alpha = col("cn_alpha");
+  a.cn_beta = col("cn_beta");
+  a.xcp_m = col("xcp_m");
+}
+
+void read_aero(MapReader& top, AeroSpec& a) {
+  auto m = top.map("aerodynamics", {"reference_diameter_m", "reference_area_m2", "mach_table",
+                                    "fxcd", "fxcn", "dxcp_m", "clp", "cmq", "cnr", "cl_delta",
+                                    "fin_cant_deg", "pseudo_fin"}, true);
+  a.ref_diameter_m = m->number("reference_diameter_m", std::nullopt, "a reference diameter [m]");
+  a.ref_area_m2 = m->number("reference_area_m2", std::numbers::pi / 4 * a.ref_diameter_m * a.ref_diameter_m,
+                            "a reference area [m^2]");
+  read_mach_table(*m, a);
+  a.fxcd = m->number("fxcd", 1.0, "a factor on C_D");
+  a.fxcn = m->number("fxcn", 1.0, "a factor on C_N_alpha");
+  a.dxcp_m = m->number("dxcp_m", 0.0, "a shift of the centre of pressure [m]");
+  a.clp = m->number("clp", std::nullopt, "the roll-damping derivative C_lp [1/rad]");
+  a.cmq = m->number("cmq", std::nullopt, "the pitch-damping derivative C_mq [1/rad]");
+  a.cnr = m->number("cnr", a.cmq, "the yaw-damping derivative C_nr [1/rad]");
+  a.cl_delta = m->number("cl_delta", 0.0, "the fin-cant roll derivative C_l_delta [1/rad]");
+  a.fin_cant_rad = m->angle("fin_cant_deg", 0.0, "a fin cant angle [deg]");
+  if (auto pf = m->map("pseudo_fin", {"cl_alpha", "cant_deg", "x_m", "phi_deg", "efficiency"}, false)) {
+    a.pf_cl_alpha = pf->number("cl_alpha", std::nullopt, "the pseudo fin's lift slope [1/rad]");
+    a.pf_cant_rad = pf->angle("cant_deg", 0.0, "a cant angle [deg]");
+    a.pf_x_m = pf->number("x_m", std::nullopt, "the pseudo fin's x_ac in F_R [m]");
+    a.pf_phi_rad = pf->angle("phi_deg", 0.0, "an angle about the axis [deg]");
+    a.pf_efficiency = pf->number("efficiency", 1.0, "an efficiency factor e_fin");
+  }
+}
+
+void read_airframe(MapReader& top, Vehicle& v) {
+  auto m = top.map("airframe", {"mass_kg", "cg", "ixx_kgm2", "iyy_kgm2", "izz_kgm2"}, true);
+  v.airframe.mass_kg = m->number("mass_kg", std::nullopt, "a mass [kg]");
+  v.airframe.cg = read_point(*m, "cg");
+  v.airframe.ixx_kgm2 = m->number("ixx_kgm2", std::nullopt, "a moment of inertia [kg m^2]");
+  v.airframe.iyy_kgm2 = m->number("iyy_kgm2", std::nullopt, "a moment of inertia [kg m^2]");
+  v.airframe.izz_kgm2 = m->number("izz_kgm2", v.airframe.iyy_kgm2, "a moment of inertia [kg m^2]");
+  if (auto p = top.map("payload", {"mass_kg", "cg"}, false)) {
+    v.payload.mass_kg = p->number("mass_kg", std::nullopt, "a mass [kg] (0: no payload)");
+    v.payload.cg = read_point(*p, "cg");
+  }
+}
+
+void read_observer(MapReader& top, ObserverSpec& o) {
+  auto m = top.map("observer", {"x_m", "y_m", "z_m", "heading_deg"}, false);
+  if (!m) return;
+  o.x_m = m->number("x_m", o.x_m, "a position in F_I [m]");
+  o.y_m = m->number("y_m", o.y_m, "a position in F_I [m]");
+  o.z_m = m->number("z_m", o.z_m, "a position in F_I [m] (z down)");
+  o.psi_rad = m->angle("heading_deg", o.psi_rad, "a heading [deg]");
+}
+
+std::vector<CaseSpec> read_cases(MapReader& top) {
+  std::vector<CaseSpec> out;
+  if (!top.has("cases")) return out;
+  const YAML::Node n = top.value("cases");
+  if (!n.IsSequence()) top.fail("cases", "expected a list of {name: ..., <overrides>} (reserved)");
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const std::string p = "cases[" + std::to_string(i) + "]";
+    MapReader c = MapReader::any_keys(top.ctx(), n[i], n[i].Mark(), p, p);
+    CaseSpec cs;
+    cs.name = c.string("name", std::nullopt);
+    for (const auto& prev : out)
+      if (prev.name == cs.name) c.fail("name", "case '" + cs.name + "' given twice; expected unique names");
+    YAML::Node rest(YAML::NodeType::Map);
+    for (const std::string& k : c.keys())
+      if (k != "name") rest[k] = c.value(k);
+    cs.overrides_yaml = YAML::Dump(rest);
+    cs.line = n[i].Mark().line + 1;
+    out.push_back(std::move(cs));
+  }
+  return out;
+}
+
+}  // namespace
+
+VehicleFile parse_vehicle_file(const std::string& text, const std::string& source_name,
+                               const std::string& base_dir) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(source_name, e.mark.line + 1, e.mark.column + 1, "",
+                     "YAML syntax error: " + e.msg);
+  }
+  YamlContext ctx(source_name);
+  if (!root.IsMap())
+    ctx.fail(root.IsNull() ? YAML::Mark() : root.Mark(), "",
+             "the document is not a mapping; expected top-level keys name, launch, "
+             "aerodynamics, airframe, motors, stages, ...");
+  MapReader top(ctx, root, YAML::Mark(), "", "",
+                {"format_version", "name", "simulation", "launch", "environment", "aerodynamics",
+                 "airframe", "payload", "motors", "stages", "observer", "cases"});
+  if (top.has("format_version") && top.integer("format_version", 1, "the integer 1") != 1)
+    top.fail("format_version", "unsupported version; expected 1");
+  VehicleFile out;
+  Vehicle& v = out.vehicle;
+  v.source = source_name;
+  v.name = top.string("name", std::nullopt);
+  read_simulation(top, v.sim);
+  read_launch(top, v.launch);
+  read_environment(top, v);
+  read_aero(top, v.aero);
+  read_airframe(top, v);
+  read_motors(top, v, base_dir);
+  read_stages(top, v);
+  read_observer(top, v.observer);
+  out.cases = read_cases(top);
+  try {
+    validate(v);
+  } catch (const InputError& e) {
+    if (!e.file().empty()) throw;
+    ctx.relocate(e);
+  }
+  return out;
+}
+
+Vehicle parse_vehicle_yaml(const std::string& text, const std::string& source_name,
+                           const std::string& base_dir) {
+  return parse_vehicle_file(text, source_name, base_dir).vehicle;
+}
+
+VehicleFile load_vehicle_file(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw InputError(path, 0, 0, "", "cannot open vehicle file");
+  std::ostringstream ss;
+  ss << f.rdbuf();
+  return parse_vehicle_file(ss.str(), path, std::filesystem::path(path).parent_path().string());
+}
+
+Vehicle load_vehicle_yaml(const std::string& path) { return load_vehicle_file(path).vehicle; }
+
+}  // namespace balsim

@@ -1,0 +1,80 @@
+#include "balsim/physics/aerodynamics.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "balsim/physics/table.hpp"
+
+namespace balsim {
+
+Aerodynamics::Aerodynamics(const AeroSpec& spec) : spec_(spec) {
+  if (spec_.cn_beta.empty()) spec_.cn_beta = spec_.cn_alpha;
+  sin_pf_ = std::sin(spec_.pf_phi_rad);
+  cos_pf_ = std::cos(spec_.pf_phi_rad);
+  cy0_fin_ = -spec_.pf_cl_alpha * spec_.pf_cant_rad * sin_pf_;               // (2.4,9a)
+  cz0_fin_ = -spec_.pf_cl_alpha * spec_.pf_cant_rad * cos_pf_;               // (2.4,9b)
+  cy_alpha_fin_ = -spec_.pf_efficiency * spec_.pf_cl_alpha * sin_pf_;        // (2.4,10a)
+  cz_alpha_fin_ = -spec_.pf_efficiency * spec_.pf_cl_alpha * cos_pf_;        // (2.4,10b)
+}
+
+void Aerodynamics::evaluate(const AeroInput& in, AeroOutput& out) const noexcept {
+  const double u = in.airspeed_B.x(), v = in.airspeed_B.y(), w = in.airspeed_B.z();
+  const double Vxz = std::sqrt(u * u + w * w);                               // (2.4,7)
+  const double V = std::sqrt(u * u + v * v + w * w);                         // (2.4,3)
+  out.V = V;
+  out.mach = V / in.sound_speed;
+  out.qbar = 0.5 * in.density * V * V;                                       // (2.4,2)
+  out.alpha = std::atan2(w, u);                                              // (2.4,6a)
+  out.beta = std::atan2(v, Vxz);                                             // (2.4,6b)
+
+  const auto& s = spec_;
+  const std::size_t n = s.mach.size();
+  double cd, cna, cnb, xcp;
+  if (n == 1) {
+    cd = s.cd[0]; cna = s.cn_alpha[0]; cnb = s.cn_beta[0]; xcp = s.xcp_m[0];
+  } else {
+    // One segment search serves all four columns; held constant beyond the table ends.
+    const double m = std::clamp(out.mach, s.mach.front(), s.mach.back());
+    const std::size_t i = segment_index(s.mach, m);
+    const double f = (m - s.mach[i]) / (s.mach[i + 1] - s.mach[i]);
+    auto lerp = [&](const std::vector<double>& y) { return y[i] + f * (y[i + 1] - y[i]); };
+    cd = lerp(s.cd); cna = lerp(s.cn_alpha); cnb = lerp(s.cn_beta); xcp = lerp(s.xcp_m);
+  }
+  cd *= s.fxcd * in.plume_drag;                        // FXCD (A1.2 item 28), TCCD (item 68)
+  cna *= s.fxcn * in.plume_normal;                     // FXCN (item 27), TCCL (item 69)
+  cnb *= s.fxcn * in.plume_normal;
+  xcp = (xcp + s.dxcp_m) * in.plume_cp;                // DXCP (item 26), TCCP (item 70)
+  out.cd = cd; out.cn_alpha = cna; out.cn_beta = cnb; out.xcp_m = xcp;
+
+  const double qS = out.qbar * s.ref_area_m2;
+  const double X = -cd * qS;                                                 // (2.4,1a)
+  const double Ynom = -cnb * out.beta * qS;                                  // (2.4,1b) nominal
+  const double Znom = -cna * out.alpha * qS;                                 // (2.4,1c) nominal
+  out.drag_N = -X;
+
+  // Nominal force acts at the centre of pressure on the axis; moment about the actual cg.
+  const Vec3 F_nom(X, Ynom, Znom);
+  const Vec3 r_cp = R_to_B(Vec3(xcp, 0.0, 0.0) - in.cg_R);
+  Vec3 M = r_cp.cross(F_nom);                                                // (2.4,13) arm terms
+  Vec3 F = F_nom;
+
+  if (s.pf_cl_alpha != 0.0) {
+    const double w_fin = w * cos_pf_ + v * sin_pf_;                          // (2.4,11)
+    const double a_fin = std::atan2(w_fin, u);                               // (2.4,12)
+    const Vec3 dF(0.0, qS * (cy_alpha_fin_ * a_fin + cy0_fin_), qS * (cz_alpha_fin_ * a_fin + cz0_fin_));
+    const Vec3 r_fin = R_to_B(Vec3(s.pf_x_m, 0.0, 0.0) - in.cg_R);
+    M += r_fin.cross(dF);
+    F += dF;
+  }
+
+  // Damping: C q S b²/(2V) · rate = ¼ ρ V S b² · C · rate   (finite as V → 0).
+  const double b = s.ref_diameter_m;
+  const double kdamp = 0.25 * in.density * V * s.ref_area_m2 * b * b;
+  M.x() += s.clp * in.w_B.x() * kdamp + s.cl_delta * s.fin_cant_rad * qS * b;  // (2.4,13a)
+  M.y() += s.cmq * in.w_B.y() * kdamp;                                         // (2.4,13b)
+  M.z() += s.cnr * in.w_B.z() * kdamp;                                         // (2.4,13c)
+  out.force_B = F;
+  out.moment_B = M;
+}
+
+}  // namespace balsim

@@ -1,0 +1,197 @@
+// balsim — atmosphere models: US Standard Atmosphere 1976 (0–86 km) and the report's
+// troposphere formulas (2.9,1–5), with the percentage deviations of A1.2 items 76–79.
+// See include/balsim/physics/atmosphere.hpp for the equations.
+#include "balsim/physics/atmosphere.hpp"
+
+#include "balsim/error.hpp"
+#include "balsim/physics/table.hpp"
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+#include <string>
+
+namespace balsim {
+
+namespace {
+
+/// "key[i]" (built with += : GCC 12 warns falsely (-Wrestrict) on "[" + std::string&&).
+std::string idx(const char* key, std::size_t i) {
+  std::string s = key;
+  s += '[';
+  s += std::to_string(i);
+  s += ']';
+  return s;
+}
+
+std::string fmt_m(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+// ---------------------------------------------------------------- US 1976 ---------
+
+struct Layer {
+  double H_m;      // base geopotential altitude H_b [m']
+  double L_Kpm;    // lapse rate L_b [K/m']
+  double T_K;      // base (molecular-scale) temperature T_b [K]
+  double p_Pa;     // base pressure p_b [Pa]
+};
+
+constexpr int kLayers = 7;
+// US 1976 Table 4: base geopotential altitudes [km'] and lapse rates [K/km'].
+constexpr std::array<double, kLayers> kBaseH_m{0.0,     11000.0, 20000.0, 32000.0,
+                                               47000.0, 51000.0, 71000.0};
+constexpr std::array<double, kLayers> kLapse_Kpm{-0.0065, 0.0,     0.0010, 0.0028,
+                                                 0.0,     -0.0028, -0.0020};
+
+// g0'·M0/R* [K/m'], the hydrostatic constant of the 1976 pressure equations (33a, 33b).
+constexpr double kGMR = us1976::kG0 * us1976::kM0 / us1976::kRstar;
+
+/// Pressure at geopotential H inside a layer, from the layer's base values.
+double layer_pressure(const Layer& b, double H_m) {
+  const double dH = H_m - b.H_m;
+  if (b.L_Kpm == 0.0) return b.p_Pa * std::exp(-kGMR * dH / b.T_K);
+  const double T = b.T_K + b.L_Kpm * dH;
+  return b.p_Pa * std::pow(b.T_K / T, kGMR / b.L_Kpm);
+}
+
+/// The layer table: base temperatures and pressures derived layer by layer from
+/// T0, p0 and the lapse rates (continuity of T and p at every base).
+std::array<Layer, kLayers> make_layers() {
+  std::array<Layer, kLayers> t{};
+  t[0] = Layer{kBaseH_m[0], kLapse_Kpm[0], us1976::kT0_K, us1976::kP0_Pa};
+  for (int i = 1; i < kLayers; ++i) {
+    const Layer& b = t[i - 1];
+    const double H = kBaseH_m[i];
+    t[i] = Layer{H, kLapse_Kpm[i], b.T_K + b.L_Kpm * (H - b.H_m), layer_pressure(b, H)};
+  }
+  return t;
+}
+
+const std::array<Layer, kLayers>& layers() {
+  static const std::array<Layer, kLayers> table = make_layers();  // immutable, built once
+  return table;
+}
+
+void check_us1976_range(double h) {
+  if (!(h >= us1976::kMinAltitude_m && h <= us1976::kMaxAltitude_m))
+    throw OutOfModelRange("US1976 atmosphere: geometric altitude " + fmt_m(h) +
+                            " m is outside the model's range [-5000, 86000] m");
+}
+
+/// Standard (T_M, p) at geometric altitude h.
+std::array<double, 2> us1976_tp(double h) {
+  check_us1976_range(h);
+  const double H = us1976::geopotential_m(h);
+  const auto& t = layers();
+  int i = kLayers - 1;
+  while (i > 0 && H < t[i].H_m) --i;  // H < 0 (down to −5 km) extends layer 0
+  const Layer& b = t[i];
+  return {b.T_K + b.L_Kpm * (H - b.H_m), layer_pressure(b, H)};
+}
+
+// ------------------------------------------------------------- Legacy 1962 --------
+
+/// h·R at which (2.9,1) gives T = 0.
+constexpr double kLegacyZeroTHR_m = legacy1962::kT0_K / legacy1962::kLapse_Kpm;
+/// Geometric altitude at which (2.9,1) gives T = 0: solve h·rE/(h + rE) = T0/L for h.
+constexpr double kLegacyZeroT_m =
+    kLegacyZeroTHR_m * legacy1962::kRE_m / (legacy1962::kRE_m - kLegacyZeroTHR_m);
+
+std::array<double, 2> legacy_tp(double h) {
+  if (!(h >= legacy1962::kMinAltitude_m))
+    throw OutOfModelRange("Legacy1962 atmosphere: altitude " + fmt_m(h) +
+                            " m is below the valid range (>= -5000 m)");
+  const double R = legacy1962::kRE_m / (h + legacy1962::kRE_m);            // (2.9,5)
+  const double T = legacy1962::kT0_K - legacy1962::kLapse_Kpm * h * R;     // (2.9,1)
+  if (!(T > 0.0) || h >= kLegacyZeroT_m)
+    throw OutOfModelRange("Legacy1962 atmosphere: at altitude " + fmt_m(h) +
+                            " m the troposphere formula (2.9,1) gives T = " + fmt_m(T) +
+                            " K; the model needs T > 0, i.e. h < " + fmt_m(kLegacyZeroT_m) +
+                            " m");
+  const double p = legacy1962::kP0_Pa * std::pow(T / legacy1962::kT0_K,
+                                                 legacy1962::kExponent);   // (2.9,2)
+  return {T, p};
+}
+
+void check_deviations(const AtmosphereSpec& s) {
+  const std::size_t n = s.dev_alt_m.size();
+  if (s.dev_temperature_pct.size() != n || s.dev_pressure_pct.size() != n)
+    throw InputError("environment.atmosphere_deviations",
+                     "altitude, temperature and pressure deviation tables differ in length (" +
+                         std::to_string(n) + ", " + std::to_string(s.dev_temperature_pct.size()) +
+                         ", " + std::to_string(s.dev_pressure_pct.size()) + ")");
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::string row = idx("environment.atmosphere_deviations", i);
+    if (!std::isfinite(s.dev_alt_m[i]))
+      throw InputError(row,
+                       "altitude is not a finite number");
+    if (i > 0 && !(s.dev_alt_m[i] > s.dev_alt_m[i - 1]))
+      throw InputError(row,
+                       "altitudes must be strictly increasing (got " + fmt_m(s.dev_alt_m[i]) +
+                           " after " + fmt_m(s.dev_alt_m[i - 1]) + ")");
+    if (!std::isfinite(s.dev_temperature_pct[i]) || !(s.dev_temperature_pct[i] > -100.0))
+      throw InputError(row,
+                       "dT_pct must be a finite percentage > -100 (got " +
+                           fmt_m(s.dev_temperature_pct[i]) + ")");
+    if (!std::isfinite(s.dev_pressure_pct[i]) || !(s.dev_pressure_pct[i] > -100.0))
+      throw InputError(row,
+                       "dp_pct must be a finite percentage > -100 (got " +
+                           fmt_m(s.dev_pressure_pct[i]) + ")");
+  }
+}
+
+}  // namespace
+
+double us1976::geopotential_m(double h_geometric_m) noexcept {
+  return kR0_m * h_geometric_m / (kR0_m + h_geometric_m);
+}
+
+Atmosphere::Atmosphere(const AtmosphereSpec& spec)
+    : model_(spec.model),
+      dev_alt_m_(spec.dev_alt_m),
+      dev_t_pct_(spec.dev_temperature_pct),
+      dev_p_pct_(spec.dev_pressure_pct) {
+  if (model_ != AtmosphereModel::US1976 && model_ != AtmosphereModel::Legacy1962)
+    throw InputError("environment.atmosphere", "unknown atmosphere model");
+  check_deviations(spec);
+}
+
+AtmosphereState Atmosphere::from_tp(double T, double p) const {
+  if (model_ == AtmosphereModel::US1976)
+    return {T, p, p * us1976::kM0 / (us1976::kRstar * T),
+            std::sqrt(us1976::kGamma * us1976::kRstar / us1976::kM0 * T)};
+  return {T, p, legacy1962::kDensity * p / T,                              // (2.9,4)
+          legacy1962::kSound * std::sqrt(T)};                              // (2.9,3)
+}
+
+AtmosphereState Atmosphere::standard(double h) const {
+  const auto tp = model_ == AtmosphereModel::US1976 ? us1976_tp(h) : legacy_tp(h);
+  return from_tp(tp[0], tp[1]);
+}
+
+AtmosphereState Atmosphere::at(double h) const {
+  const auto tp = model_ == AtmosphereModel::US1976 ? us1976_tp(h) : legacy_tp(h);
+  if (dev_alt_m_.empty()) return from_tp(tp[0], tp[1]);
+  // A1.2 items 76–79: percentage deviations, linear in altitude, held beyond the ends.
+  // The 1983 ATMOS scales p by the temperature deviation (a coding error); here p is
+  // scaled by the pressure deviation, as the report states (A1.2 item 79).
+  const double dT = interpolate(dev_alt_m_, dev_t_pct_, h);
+  const double dp = interpolate(dev_alt_m_, dev_p_pct_, h);
+  return from_tp(tp[0] * (1.0 + dT / 100.0), tp[1] * (1.0 + dp / 100.0));
+}
+
+double Atmosphere::max_altitude_m() const {
+  if (model_ == AtmosphereModel::US1976) return us1976::kMaxAltitude_m;
+  return kLegacyZeroT_m;
+}
+
+double Atmosphere::min_altitude_m() const {
+  return model_ == AtmosphereModel::US1976 ? us1976::kMinAltitude_m
+                                           : legacy1962::kMinAltitude_m;
+}
+
+}  // namespace balsim

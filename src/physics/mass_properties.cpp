@@ -1,0 +1,144 @@
+// balsim — mass, cg, inertia tensor and their exact time derivatives (SM 1081 §2.5).
+// Model, frames, equations and units: include/balsim/physics/mass_properties.hpp.
+#include "balsim/physics/mass_properties.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "balsim/error.hpp"
+#include "balsim/physics/motor_layout.hpp"
+
+namespace balsim {
+
+namespace {
+
+/// (|p|² 1 − p pᵀ): the inertia of a unit point mass at p about the origin.
+Eigen::Matrix3d point_tensor(const Eigen::Vector3d& p) {
+  return p.squaredNorm() * Eigen::Matrix3d::Identity() - p * p.transpose();
+}
+
+void require_nonnegative(double value, const std::string& key) {
+  if (!(value >= 0.0)) throw InputError(key, "must be ≥ 0");
+}
+
+}  // namespace
+
+MassModel::MassModel(const Vehicle& v) {
+  // Fixed masses: airframe (with its own principal inertia), payload, motor cases.
+  const auto add_point = [this](double m, const Eigen::Vector3d& p_B) {
+    fixed_mass_ += m;
+    fixed_S_ += m * p_B;
+    fixed_J_ += m * point_tensor(p_B);
+  };
+  const Airframe& a = v.airframe;
+  require_nonnegative(a.mass_kg, "airframe.mass");
+  require_nonnegative(a.ixx_kgm2, "airframe.ixx");
+  require_nonnegative(a.iyy_kgm2, "airframe.iyy");
+  require_nonnegative(a.izz_kgm2, "airframe.izz");
+  add_point(a.mass_kg, r_to_b(to_cartesian_R(a.cg)));
+  fixed_J_ += Eigen::Vector3d(a.ixx_kgm2, a.iyy_kgm2, a.izz_kgm2).asDiagonal();  // (2.5,2a–c) I_em
+  require_nonnegative(v.payload.mass_kg, "payload.mass");
+  add_point(v.payload.mass_kg, r_to_b(to_cartesian_R(v.payload.cg)));
+
+  for (std::size_t i = 0; i < v.stages.size(); ++i) {
+    const Stage& st = v.stages[i];
+    const std::string key = "stages[" + std::to_string(i) + "]";
+    if (st.motor_type < 0 || static_cast<std::size_t>(st.motor_type) >= v.motor_types.size())
+      throw InputError(key + ".motor_type", "no such motor type");
+    const MotorType& mt = v.motor_types[static_cast<std::size_t>(st.motor_type)];
+    require_nonnegative(mt.case_mass_kg, "motor_types[" + std::to_string(st.motor_type) + "].case_mass");
+    require_nonnegative(mt.propellant_mass_kg,
+                        "motor_types[" + std::to_string(st.motor_type) + "].propellant_mass");
+
+    const StageLayout layout = expand_stage(st, key);
+    const double n = static_cast<double>(layout.count);
+    StageMass sm;
+    for (const MotorGeometry& m : layout.active()) {
+      add_point(mt.case_mass_kg, r_to_b(m.case_cg_R));
+      const Eigen::Vector3d p = r_to_b(m.propellant_cg_R);
+      sm.s += p / n;                 // equal split between the motors
+      sm.j += point_tensor(p) / n;
+    }
+    stages_.push_back(sm);
+    loaded_.push_back(n * mt.propellant_mass_kg);
+    ignition_.push_back(st.failed ? std::numeric_limits<double>::infinity() : st.ignition_time_s);
+  }
+}
+
+void MassModel::evaluate(std::span<const double> propellant_per_stage_kg,
+                         std::span<const double> flow_per_stage_kgps, MassProperties& out) const {
+  if (propellant_per_stage_kg.size() != stages_.size() ||
+      flow_per_stage_kgps.size() != stages_.size())
+    throw std::invalid_argument("MassModel::evaluate: one propellant mass and flow per stage");
+
+  double m = fixed_mass_, m_dot = 0.0;
+  Eigen::Vector3d S = fixed_S_, S_dot = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d J = fixed_J_, J_dot = Eigen::Matrix3d::Zero();
+  for (std::size_t i = 0; i < stages_.size(); ++i) {
+    const double P = propellant_per_stage_kg[i];
+    const double F = flow_per_stage_kgps[i];  // d P / dt = −F
+    m += P;                                   // (2.5,1)
+    S += P * stages_[i].s;                    // numerators of (2.5,3)
+    J += P * stages_[i].j;
+    m_dot -= F;                               // (2.5,5)
+    S_dot -= F * stages_[i].s;
+    J_dot -= F * stages_[i].j;
+  }
+  if (!(m > 0.0)) throw std::domain_error("MassModel::evaluate: total mass is not positive");
+
+  const Eigen::Vector3d c = S / m;                    // (2.5,3)
+  const Eigen::Vector3d c_dot = (S_dot - m_dot * c) / m;  // (2.5,7)
+  const Eigen::Matrix3d Id = Eigen::Matrix3d::Identity();
+  const Eigen::Matrix3d Q = S.squaredNorm() * Id - S * S.transpose();  // m²(|c|²1 − ccᵀ)
+  const Eigen::Matrix3d Q_dot =
+      2.0 * S.dot(S_dot) * Id - S_dot * S.transpose() - S * S_dot.transpose();
+
+  out.mass_kg = m;
+  out.mass_dot_kgps = m_dot;
+  out.cg_R = r_to_b(c);  // L_RB is its own inverse
+  out.cg_dot_R = r_to_b(c_dot);
+  out.inertia_B = J - Q / m;                                  // (2.5,2a–f), parallel axis
+  out.inertia_dot_B = J_dot - Q_dot / m + (m_dot / (m * m)) * Q;  // (2.5,6) generalised
+}
+
+double MassModel::asymmetry(std::span<const double> propellant_per_stage_kg) const {
+  const std::vector<double> flow(stages_.size(), 0.0);
+  MassProperties mp;
+  evaluate(propellant_per_stage_kg, flow, mp);
+  const Eigen::Matrix3d& I = mp.inertia_B;
+  const double ref = std::max(I(1, 1), I(2, 2));
+  if (!(ref > 0.0)) return 0.0;  // a point mass (or massless transverse inertia): nothing to test
+  const double gyration = std::sqrt(ref / mp.mass_kg);
+  return std::max({std::abs(I(0, 1)) / ref, std::abs(I(0, 2)) / ref, std::abs(I(1, 2)) / ref,
+                   std::abs(I(1, 1) - I(2, 2)) / ref,
+                   std::hypot(mp.cg_R.y(), mp.cg_R.z()) / gyration});
+}
+
+bool MassModel::is_axisymmetric(double rel_tol) const {
+  std::vector<double> prop = loaded_;
+  if (!(asymmetry(prop) <= rel_tol)) return false;  // full
+  for (std::size_t i = 0; i < prop.size(); ++i)
+    if (std::isfinite(ignition_[i])) prop[i] = 0.0;  // end state: failed stages stay full
+  return asymmetry(prop) <= rel_tol;
+}
+
+double MassModel::max_staging_asymmetry() const {
+  std::vector<std::size_t> order;
+  for (std::size_t i = 0; i < stages_.size(); ++i)
+    if (std::isfinite(ignition_[i])) order.push_back(i);
+  std::stable_sort(order.begin(), order.end(),
+                   [this](std::size_t a, std::size_t b) { return ignition_[a] < ignition_[b]; });
+  std::vector<double> prop = loaded_;
+  double worst = asymmetry(prop);
+  for (std::size_t k = 0; k < order.size();) {
+    const double t_ig = ignition_[order[k]];
+    for (; k < order.size() && ignition_[order[k]] == t_ig; ++k) prop[order[k]] = 0.0;
+    worst = std::max(worst, asymmetry(prop));
+  }
+  return worst;
+}
+
+}  // namespace balsim

@@ -1,0 +1,243 @@
+// balsim — thrust, propellant flow, thrust forces and moments (SM 1081 §2.5–2.6, App. 2).
+// Conventions and equations: include/balsim/physics/propulsion.hpp.
+#include "balsim/physics/propulsion.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include <Eigen/Geometry>
+
+#include "balsim/error.hpp"
+#include "balsim/physics/table.hpp"
+
+namespace balsim {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+std::string stage_key(std::size_t i) { return "stages[" + std::to_string(i) + "]"; }
+std::string type_key(std::size_t k) { return "motor_types[" + std::to_string(k) + "]"; }
+
+void check_motor_type(const MotorType& m, std::size_t k) {
+  const std::string key = type_key(k);
+  const auto& x = m.thrust.x;
+  const auto& y = m.thrust.y;
+  if (x.size() < 2 || x.size() != y.size())
+    throw InputError(key + ".thrust", "needs ≥ 2 (time, thrust) points of equal count");
+  if (x.front() != 0.0) throw InputError(key + ".thrust", "table time must start at 0");
+  for (std::size_t j = 0; j + 1 < x.size(); ++j)
+    if (!(x[j + 1] > x[j])) throw InputError(key + ".thrust", "times must strictly increase");
+  for (double T : y)
+    if (!(T >= 0.0)) throw InputError(key + ".thrust", "thrust must be ≥ 0");
+  if (!(m.isp_s > 0.0)) throw InputError(key + ".isp", "must be > 0");
+  if (!(m.time_factor > 0.0)) throw InputError(key + ".time_factor", "must be > 0");
+  if (!(m.thrust_factor >= 0.0)) throw InputError(key + ".thrust_factor", "must be ≥ 0");
+  if (!(m.propellant_mass_kg >= 0.0)) throw InputError(key + ".propellant_mass", "must be ≥ 0");
+}
+
+/// Cumulative table impulse ∫_0^τ T_table on the segment containing τ (clamped to the table).
+double cumulative(const std::vector<double>& tau, const std::vector<double>& thrust,
+                  const std::vector<double>& slope, const std::vector<double>& cum, double q) {
+  if (q <= tau.front()) return 0.0;
+  if (q >= tau.back()) return cum.back();
+  const std::size_t k = segment_index(tau, q);
+  const double s = q - tau[k];
+  return cum[k] + thrust[k] * s + 0.5 * slope[k] * s * s;
+}
+
+}  // namespace
+
+Propulsion::Propulsion(const Vehicle& v) {
+  for (std::size_t k = 0; k < v.motor_types.size(); ++k) check_motor_type(v.motor_types[k], k);
+
+  stages_.reserve(v.stages.size());
+  for (std::size_t i = 0; i < v.stages.size(); ++i) {
+    const Stage& st = v.stages[i];
+    if (st.motor_type < 0 || static_cast<std::size_t>(st.motor_type) >= v.motor_types.size())
+      throw InputError(stage_key(i) + ".motor_type", "no such motor type");
+    const MotorType& mt = v.motor_types[static_cast<std::size_t>(st.motor_type)];
+
+    StageData s;
+    s.layout = expand_stage(st, stage_key(i));
+    s.tau = mt.thrust.x;
+    s.thrust = mt.thrust.y;
+    const std::size_t n = s.tau.size();
+    s.slope.resize(n - 1);
+    s.cum.assign(n, 0.0);
+    for (std::size_t j = 0; j + 1 < n; ++j) {
+      const double dt = s.tau[j + 1] - s.tau[j];
+      s.slope[j] = (s.thrust[j + 1] - s.thrust[j]) / dt;
+      s.cum[j + 1] = s.cum[j] + 0.5 * (s.thrust[j] + s.thrust[j + 1]) * dt;  // trapezoid: exact
+    }
+    s.n_motors = static_cast<double>(s.layout.count);
+    s.cthr = mt.thrust_factor;
+    s.cthrt = mt.time_factor;
+    s.isp_g0 = mt.isp_s * kIspG0;  // (2.5,4)
+    s.m_loaded = mt.propellant_mass_kg;
+    s.failed = st.failed;
+    s.plume_drag = st.plume_drag;
+    s.plume_normal = st.plume_normal;
+    s.plume_cp = st.plume_cp;
+
+    if (s.failed) {
+      s.t_ig = s.t_bo = s.t_ex = kInf;
+    } else {
+      s.t_ig = st.ignition_time_s;
+      s.t_bo = s.t_ig + s.cthrt * s.tau.back();
+      s.t_ex = kInf;
+      const double target = s.m_loaded * s.isp_g0;  // table impulse that uses up the propellant
+      if (s.cum.back() > target) {
+        // First segment whose end reaches the target: cum[k] ≤ target < cum[k+1] (cum is
+        // non-decreasing since T ≥ 0). Solve cum[k] + T_k σ + ½ a σ² = target for σ ≥ 0 in the
+        // cancellation-free form σ = 2c/(T_k + √(T_k² + 2ac)).
+        std::size_t k = 0;
+        while (k + 2 < n && s.cum[k + 1] <= target) ++k;
+        const double c = target - s.cum[k];
+        const double b = s.thrust[k], a = s.slope[k];
+        double sigma = 0.0;
+        if (c > 0.0) {
+          const double disc = std::max(0.0, b * b + 2.0 * a * c);
+          sigma = 2.0 * c / (b + std::sqrt(disc));
+        }
+        sigma = std::clamp(sigma, 0.0, s.tau[k + 1] - s.tau[k]);
+        s.t_ex = s.t_ig + s.cthrt * (s.tau[k] + sigma);
+      }
+    }
+    stages_.push_back(std::move(s));
+  }
+
+  for (std::size_t k = 0; k < v.motor_types.size(); ++k) {
+    const MotorType& mt = v.motor_types[k];
+    double impulse = 0.0;
+    for (std::size_t j = 0; j + 1 < mt.thrust.x.size(); ++j)
+      impulse += 0.5 * (mt.thrust.y[j] + mt.thrust.y[j + 1]) * (mt.thrust.x[j + 1] - mt.thrust.x[j]);
+    const double burnable = impulse / (mt.isp_s * kIspG0);
+    const double loaded = mt.propellant_mass_kg;
+    if (std::abs(burnable - loaded) > 0.01 * loaded) {
+      char buf[400];
+      std::snprintf(buf, sizeof buf,
+                    "motor type '%s': loaded propellant %.6g kg but thrust-table impulse/(Isp g0) "
+                    "= %.6g kg (%+.2f %%); %s",
+                    mt.name.c_str(), loaded, burnable,
+                    loaded > 0.0 ? 100.0 * (burnable - loaded) / loaded : 100.0,
+                    burnable > loaded ? "propellant flow stops at exhaustion, thrust follows the table"
+                                      : "the remainder stays in the motor after burnout");
+      warnings_.emplace_back(buf);
+    }
+  }
+}
+
+const Propulsion::StageData& Propulsion::at(std::size_t i) const {
+  if (i >= stages_.size()) throw std::out_of_range("Propulsion: stage index out of range");
+  return stages_[i];
+}
+
+bool Propulsion::table_thrust(const StageData& s, double t_branch, double t, double& T_table,
+                              bool& flowing) noexcept {
+  if (std::isnan(t_branch)) t_branch = t;
+  if (s.failed || !(t_branch >= s.t_ig && t_branch < s.t_bo)) return false;
+  const std::size_t k = segment_index(s.tau, (t_branch - s.t_ig) / s.cthrt);
+  const double tau = (t - s.t_ig) / s.cthrt;  // the branch's linear piece, evaluated at t
+  T_table = s.thrust[k] + s.slope[k] * (tau - s.tau[k]);
+  flowing = t_branch < s.t_ex;
+  return true;
+}
+
+StageState Propulsion::stage_at(std::size_t i, double t_branch, double t) const {
+  const StageData& s = at(i);
+  StageState out;
+  double T_table = 0.0;
+  bool flowing = false;
+  if (!table_thrust(s, t_branch, t, T_table, flowing)) return out;
+  out.burning = true;
+  out.thrust_N = s.n_motors * s.cthr * T_table;                             // CTHR · T_table
+  out.flow_kgps = flowing ? s.n_motors * T_table / (s.isp_g0 * s.cthrt) : 0.0;  // (2.5,4)
+  return out;
+}
+
+void Propulsion::evaluate(double t_branch, double t, const Eigen::Vector3d& cg_R,
+                          ThrustOutput& out, std::span<double> flow_per_stage) const {
+  if (!flow_per_stage.empty() && flow_per_stage.size() < stages_.size())
+    throw std::invalid_argument("Propulsion::evaluate: flow_per_stage shorter than stage count");
+  out = ThrustOutput{};
+  double latest_ignition = -kInf;
+  for (std::size_t i = 0; i < stages_.size(); ++i) {
+    const StageData& s = stages_[i];
+    double T_table = 0.0;
+    bool flowing = false;
+    const bool on = table_thrust(s, t_branch, t, T_table, flowing);
+    if (!flow_per_stage.empty())
+      flow_per_stage[i] = on && flowing ? s.n_motors * T_table / (s.isp_g0 * s.cthrt) : 0.0;
+    if (!on) continue;
+    out.any_burning = true;
+    if (s.t_ig >= latest_ignition) {  // most recently ignited; ties → the last listed
+      latest_ignition = s.t_ig;
+      out.plume_drag = s.plume_drag;
+      out.plume_normal = s.plume_normal;
+      out.plume_cp = s.plume_cp;
+    }
+    const double T = s.cthr * T_table;  // per motor
+    for (const MotorGeometry& m : s.layout.active()) {
+      const Eigen::Vector3d F = T * m.direction_B;                          // (A2,4)
+      const Eigen::Vector3d r = r_to_b(m.thrust_point_R - cg_R);           // (A2,6), (A2,8)
+      out.force_B += F;
+      out.moment_B += r.cross(F) + m.nozzle_torque_m * F;                 // (A2,7),(A2,9),(A2,5)
+      out.thrust_N += std::abs(T);
+    }
+  }
+}
+
+std::vector<double> Propulsion::discontinuity_times() const {
+  std::vector<double> t;
+  for (const StageData& s : stages_) {
+    if (s.failed) continue;
+    for (double tau : s.tau) t.push_back(s.t_ig + s.cthrt * tau);  // includes t_ig and t_bo
+    if (std::isfinite(s.t_ex)) t.push_back(s.t_ex);
+  }
+  std::sort(t.begin(), t.end());
+  std::vector<double> out;
+  for (double x : t)
+    if (out.empty() || x - out.back() > 1e-12 * std::max(1.0, std::abs(x))) out.push_back(x);
+  return out;
+}
+
+double Propulsion::ignition_time(std::size_t i) const { return at(i).t_ig; }
+double Propulsion::burnout_time(std::size_t i) const { return at(i).t_bo; }
+double Propulsion::exhaustion_time(std::size_t i) const { return at(i).t_ex; }
+
+bool Propulsion::burning(double t) const noexcept {
+  for (const StageData& s : stages_)
+    if (!s.failed && t >= s.t_ig && t < s.t_bo) return true;
+  return false;
+}
+
+double Propulsion::total_impulse(std::size_t i) const {
+  const StageData& s = at(i);
+  return s.failed ? 0.0 : s.n_motors * s.cthr * s.cthrt * s.cum.back();
+}
+
+double Propulsion::propellant_consumed(std::size_t i) const {
+  const StageData& s = at(i);
+  return s.failed ? 0.0 : s.n_motors * std::min(s.m_loaded, s.cum.back() / s.isp_g0);
+}
+
+double Propulsion::loaded_propellant(std::size_t i) const {
+  const StageData& s = at(i);
+  return s.n_motors * s.m_loaded;
+}
+
+double Propulsion::propellant_remaining(std::size_t i, double t) const {
+  const StageData& s = at(i);
+  if (s.failed || !(t > s.t_ig)) return s.n_motors * s.m_loaded;
+  const double used = cumulative(s.tau, s.thrust, s.slope, s.cum, (t - s.t_ig) / s.cthrt) / s.isp_g0;
+  return s.n_motors * std::max(0.0, s.m_loaded - used);
+}
+
+const StageLayout& Propulsion::layout(std::size_t i) const { return at(i).layout; }
+
+}  // namespace balsim

@@ -1,0 +1,89 @@
+// balsim — tabulated wind in F_I and the airspeed relation (2.8,1) + (2.4,4). See wind.hpp.
+#include "balsim/physics/wind.hpp"
+
+#include "balsim/error.hpp"
+#include "balsim/physics/table.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+#include <string>
+
+namespace balsim {
+
+namespace {
+
+/// "key[i]" (built with += : GCC 12 warns falsely (-Wrestrict) on "[" + std::string&&).
+std::string idx(const char* key, std::size_t i) {
+  std::string s = key;
+  s += '[';
+  s += std::to_string(i);
+  s += ']';
+  return s;
+}
+
+std::string num(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.9g", v);
+  return buf;
+}
+
+void check(const WindSpec& s) {
+  const std::size_t n = s.alt_m.size();
+  if (s.w1_mps.size() != n || s.w2_mps.size() != n || s.w3_mps.size() != n)
+    throw InputError("environment.wind", "altitude and W1, W2, W3 tables differ in length (" +
+                                 std::to_string(n) + ", " + std::to_string(s.w1_mps.size()) +
+                                 ", " + std::to_string(s.w2_mps.size()) + ", " +
+                                 std::to_string(s.w3_mps.size()) + ")");
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::string row = idx("environment.wind", i);
+    if (!std::isfinite(s.alt_m[i]))
+      throw InputError(row, "altitude is not a finite number");
+    if (i > 0 && !(s.alt_m[i] > s.alt_m[i - 1]))
+      throw InputError(row, "altitudes must be strictly increasing (got " +
+                                               num(s.alt_m[i]) + " after " +
+                                               num(s.alt_m[i - 1]) + ")");
+    if (!std::isfinite(s.w1_mps[i]))
+      throw InputError(row, "w1_mps is not a finite number");
+    if (!std::isfinite(s.w2_mps[i]))
+      throw InputError(row, "w2_mps is not a finite number");
+    if (!std::isfinite(s.w3_mps[i]))
+      throw InputError(row, "w3_mps is not a finite number");
+  }
+}
+
+const WindSpec& checked(const WindSpec& s) {
+  check(s);
+  return s;
+}
+
+bool all_zero(const WindSpec& s) {
+  for (std::size_t i = 0; i < s.alt_m.size(); ++i)
+    if (s.w1_mps[i] != 0.0 || s.w2_mps[i] != 0.0 || s.w3_mps[i] != 0.0) return false;
+  return true;
+}
+
+}  // namespace
+
+Wind::Wind(const WindSpec& spec)
+    : alt_m_(checked(spec).alt_m),
+      w1_(spec.w1_mps),
+      w2_(spec.w2_mps),
+      w3_(spec.w3_mps),
+      calm_(all_zero(spec)) {}
+
+Eigen::Vector3d Wind::at_I(double h) const {
+  if (!std::isfinite(h))
+    throw std::domain_error("wind: altitude " + num(h) + " m is not a finite number");
+  if (calm_) return Eigen::Vector3d::Zero();
+  // §2.8: linear in altitude, ends held (Extrapolation::Clamp).
+  return {interpolate(alt_m_, w1_, h), interpolate(alt_m_, w2_, h),
+          interpolate(alt_m_, w3_, h)};
+}
+
+Eigen::Vector3d airspeed_B(const Eigen::Matrix3d& L_BI, const Eigen::Vector3d& v_ground_B,
+                           const Eigen::Vector3d& wind_I) {
+  return v_ground_B - L_BI * wind_I;  // (2.4,4) with (u_Bg, v_Bg, w_Bg) = L_BI·W (2.8,1)
+}
+
+}  // namespace balsim

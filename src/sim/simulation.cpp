@@ -1,0 +1,257 @@
+#include "balsim/sim/simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "balsim/error.hpp"
+#include "balsim/integrators/cvode_integrator.hpp"
+#include "balsim/integrators/rk4_integrator.hpp"
+
+namespace balsim {
+
+namespace {
+constexpr double kDeg = 180.0 / std::numbers::pi;
+
+double speed(const FlightPoint& fp) { return fp.v_I.norm(); }
+
+}  // namespace
+
+const char* integrator_name(IntegratorKind k) {
+  switch (k) {
+    case IntegratorKind::Cvode: return "cvode";
+    case IntegratorKind::Rk4: return "rk4";
+    case IntegratorKind::Legacy: return "legacy";
+  }
+  return "?";
+}
+
+const std::vector<Column>& trajectory_columns() {
+  static const std::vector<Column> cols = {
+      {"t", "s"},          {"x", "m"},           {"y", "m"},          {"z", "m"},
+      {"altitude", "m"},   {"height", "m"},      {"speed", "m/s"},    {"airspeed", "m/s"},
+      {"vx", "m/s"},       {"vy", "m/s"},        {"vz", "m/s"},       {"u", "m/s"},
+      {"v", "m/s"},        {"w", "m/s"},         {"p", "deg/s"},      {"q", "deg/s"},
+      {"r", "deg/s"},      {"phi", "deg"},       {"theta", "deg"},    {"psi", "deg"},
+      {"alpha", "deg"},    {"beta", "deg"},      {"mach", "-"},       {"qbar", "Pa"},
+      {"mass", "kg"},      {"thrust", "N"},      {"drag", "N"},       {"xcg", "m"},
+      {"ycg", "m"},        {"zcg", "m"},         {"ixx", "kg*m^2"},   {"iyy", "kg*m^2"},
+      {"izz", "kg*m^2"},   {"density", "kg/m^3"}, {"sound_speed", "m/s"}, {"wind_x", "m/s"},
+      {"wind_y", "m/s"},   {"wind_z", "m/s"},    {"rail_s", "m"},     {"aspect_azimuth", "deg"},
+      {"aspect_elevation", "deg"}, {"launch_mode", "-"}};
+  return cols;
+}
+
+void trajectory_row(const FlightPoint& fp, const Vehicle& v, std::vector<double>& row) {
+  // Aspect angles (2.10,3): observer frame F_T rotated ψ_T about z_I. Azimuth atan2(y_T, x_T);
+  // elevation atan2(−z_T, √(x_T² + y_T²)) (the report's arctan(−z_T/x_T) is the same for a
+  // target in front of the observer and x_T ≫ y_T; ours is valid in every quadrant).
+  const auto& o = v.observer;
+  const double dx = fp.r_I.x() - o.x_m, dy = fp.r_I.y() - o.y_m, dz = fp.r_I.z() - o.z_m;
+  const double xT = dx * std::cos(o.psi_rad) + dy * std::sin(o.psi_rad);
+  const double yT = -dx * std::sin(o.psi_rad) + dy * std::cos(o.psi_rad);
+  const double aspect_az = std::atan2(yT, xT), aspect_el = std::atan2(-dz, std::hypot(xT, yT));
+  const auto& m = fp.mass;
+  row = {fp.t, fp.r_I.x(), fp.r_I.y(), fp.r_I.z(), fp.altitude_m, fp.height_m, speed(fp), fp.aero.V,
+         fp.v_I.x(), fp.v_I.y(), fp.v_I.z(), fp.v_B.x(), fp.v_B.y(), fp.v_B.z(),
+         fp.w_B.x() * kDeg, fp.w_B.y() * kDeg, fp.w_B.z() * kDeg,
+         fp.euler.phi * kDeg, fp.euler.theta * kDeg, fp.euler.psi * kDeg,
+         fp.aero.alpha * kDeg, fp.aero.beta * kDeg, fp.aero.mach, fp.aero.qbar,
+         m.mass_kg, fp.thrust.thrust_N, fp.aero.drag_N, m.cg_R.x(), m.cg_R.y(), m.cg_R.z(),
+         m.inertia_B(0, 0), m.inertia_B(1, 1), m.inertia_B(2, 2),
+         fp.atm.density_kgpm3, fp.atm.sound_speed_mps, fp.wind_I.x(), fp.wind_I.y(), fp.wind_I.z(),
+         fp.rail_s_m, aspect_az * kDeg, aspect_el * kDeg, static_cast<double>(static_cast<int>(fp.mode))};
+}
+
+Problem make_problem(const SixDof& sys, double sample_dt) {
+  const Vehicle& v = sys.vehicle();
+  const Propulsion& prop = sys.propulsion();
+  const StateLayout S = sys.layout();
+  Problem p;
+  p.system = &sys;
+  p.y0 = sys.initial_state();
+  p.mode0 = static_cast<int>(sys.initial_mode());
+  p.t0 = 0.0;
+  p.t_end = v.sim.t_stop_s;
+  p.sample_dt = sample_dt > 0.0 ? sample_dt : v.sim.sample_dt_s;
+  p.burning = [&prop](double t) { return prop.burning(t); };
+
+  // Named known-time events first; then every other discontinuity as a silent breakpoint.
+  std::vector<double> named;
+  for (std::size_t i = 0; i < v.stages.size(); ++i) {
+    const auto& st = v.stages[i];
+    if (st.failed) continue;
+    const double tig = prop.ignition_time(i), tbo = prop.burnout_time(i), tex = prop.exhaustion_time(i);
+    p.time_events.push_back({tig, "ignition:" + st.name, false, {}});
+    named.push_back(tig);
+    if (std::isfinite(tex) && tex < tbo) {
+      const std::size_t idx = S.m_prop + i;
+      p.time_events.push_back({tex, "propellant_exhausted:" + st.name, false,
+                               [idx](double, Vec y, int&) { y[idx] = 0.0; }});
+      named.push_back(tex);
+    }
+    p.time_events.push_back({tbo, "burnout:" + st.name, false, {}});
+    named.push_back(tbo);
+  }
+  for (double t : prop.discontinuity_times()) {
+    const bool is_named = std::any_of(named.begin(), named.end(), [t](double n) { return n == t; });
+    if (!is_named) p.time_events.push_back({t, "", false, {}});
+  }
+
+  const LaunchSpec launch = v.launch;
+  const double alt_stop = v.sim.alt_stop_m;
+  const SixDof* sp = &sys;
+  // liftoff: on the rail, the free axial acceleration rises through zero (2.7,1b).
+  p.state_events.push_back(
+      {"liftoff", Direction::Rising,
+       [sp](double t, ConstVec y, int mode) {
+         if (static_cast<LaunchMode>(mode) != LaunchMode::Held) return 1.0;
+         FlightPoint fp;
+         Branch b;
+         b.mode = mode;
+         sp->evaluate(t, y, b, fp);
+         return fp.udot_free;
+       },
+       false, [](double, Vec, int& mode) { mode = static_cast<int>(LaunchMode::Sliding); }});
+  // rail_exit: s − s_G rises through zero (2.7,3).
+  p.state_events.push_back(
+      {"rail_exit", Direction::Rising,
+       [launch, S](double, ConstVec y, int mode) {
+         if (static_cast<LaunchMode>(mode) == LaunchMode::Free) return 1.0;
+         const Vec3 r(y[S.r_I], y[S.r_I + 1], y[S.r_I + 2]);
+         return rail_distance(launch, r) - launch.rail_length_m;
+       },
+       false, [](double, Vec, int& mode) { mode = static_cast<int>(LaunchMode::Free); }});
+  // apogee: vertical ground speed ż_I (z down) rises through zero.
+  p.state_events.push_back({"apogee", Direction::Rising,
+                            [sp](double t, ConstVec y, int mode) {
+                              FlightPoint fp;
+                              Branch b;
+                              b.mode = mode;
+                              b.t = std::numeric_limits<double>::quiet_NaN();
+                              sp->evaluate(t, y, b, fp);
+                              return fp.v_I.z();
+                            },
+                            false, {}});
+  // termination: height above the launch point falls through ALTST (A1.2 item 7).
+  p.state_events.push_back({"termination", Direction::Falling,
+                            [S, alt_stop](double, ConstVec y, int) { return -y[S.r_I + 2] - alt_stop; },
+                            true, {}});
+  return p;
+}
+
+FlightResult simulate(const SixDof& sys, const RunOptions& opt) {
+  const Vehicle& v = sys.vehicle();
+  FlightResult res;
+  res.warnings = sys.propulsion().warnings();
+  Problem p = make_problem(sys, opt.sample_dt);
+
+  auto& sum = res.summary;
+  std::vector<double> row;
+  double max_alt = -1e300, max_alt_t = 0.0;
+  std::vector<double> last_y;
+  double last_t = 0.0;
+  int last_mode = 0;
+  Recorder rec = [&](const Record& r) {
+    last_y.assign(r.y.begin(), r.y.end());
+    last_t = r.t;
+    last_mode = r.mode;
+    FlightPoint fp;
+    Branch b;  // rows show the value at t itself (right limit at a discontinuity)
+    b.mode = r.mode;
+    sys.evaluate(r.t, r.y, b, fp);
+    trajectory_row(fp, v, row);
+    res.rows.push_back(row);
+    res.row_event.push_back(r.kind == RecordKind::Event && r.event_name ? *r.event_name
+                            : r.kind == RecordKind::Initial                ? "start"
+                            : r.kind == RecordKind::Final                  ? "end"
+                                                                           : "");
+    if (fp.aero.mach > sum.max_mach) { sum.max_mach = fp.aero.mach; sum.max_mach_time_s = r.t; }
+    if (fp.aero.qbar > sum.max_qbar_pa) { sum.max_qbar_pa = fp.aero.qbar; sum.max_qbar_time_s = r.t; }
+    if (fp.altitude_m > max_alt) { max_alt = fp.altitude_m; max_alt_t = r.t; }
+    if (r.kind == RecordKind::Event && r.event_name) {
+      const std::string& name = *r.event_name;
+      res.events.push_back({name, r.t, fp.altitude_m, speed(fp), fp.aero.mach});
+      if (name == "apogee" && (!sum.apogee_from_event || fp.altitude_m > sum.apogee_m)) {
+        sum.apogee_from_event = true;
+        sum.apogee_m = fp.altitude_m;
+        sum.apogee_time_s = r.t;
+      } else if (name == "rail_exit" && !sum.rail_exit_time_s) {
+        sum.rail_exit_time_s = r.t;
+        sum.rail_exit_speed_mps = speed(fp);
+      } else if (name == "liftoff" && !sum.liftoff_time_s) {
+        sum.liftoff_time_s = r.t;
+      } else if (name.rfind("burnout:", 0) == 0) {
+        for (auto& st : sum.stages)
+          if ("burnout:" + st.name == name) {
+            st.burnout_time_s = r.t;
+            st.burnout_speed_mps = speed(fp);
+            st.burnout_altitude_m = fp.altitude_m;
+            st.burnout_mach = fp.aero.mach;
+          }
+      }
+    }
+    if (r.kind == RecordKind::Initial) sum.initial_mass_kg = fp.mass.mass_kg;
+    if (r.kind == RecordKind::Final) {
+      sum.final_mass_kg = fp.mass.mass_kg;
+      sum.flight_time_s = r.t;
+      sum.range_m = fp.r_I.x() - v.launch.x0_m;
+      sum.cross_range_m = fp.r_I.y() - v.launch.y0_m;
+      sum.impact_speed_mps = speed(fp);
+    }
+  };
+  for (std::size_t i = 0; i < v.stages.size(); ++i) {
+    StageSummary st;
+    st.name = v.stages[i].name;
+    st.failed = v.stages[i].failed;
+    st.ignition_time_s = v.stages[i].ignition_time_s;
+    sum.stages.push_back(st);
+    sum.propellant_loaded_kg += v.motor_types[v.stages[i].motor_type].propellant_mass_kg * v.stages[i].motor_count;
+  }
+
+  switch (opt.integrator) {
+    case IntegratorKind::Cvode: res.integration = integrate_cvode(p, opt.cvode, rec); break;
+    case IntegratorKind::Rk4: {
+      Rk4Settings rk = opt.rk4;
+      if (rk.dt_burn <= 0.0) rk.dt_burn = v.sim.dt_burn_s;
+      if (rk.dt_coast <= 0.0) rk.dt_coast = v.sim.dt_coast_s;
+      try {
+        res.integration = integrate_rk4(p, rk, rec);
+      } catch (const OutOfModelRange& e) {
+        // A fixed-step method cannot retry: the run ends here, with what was computed.
+        res.integration.status = Status::SolverFailure;
+        res.integration.message = std::string("rk4 step failed: ") + e.what();
+        res.integration.t_final = last_t;
+        res.integration.y_final = last_y;
+        res.integration.mode_final = last_mode;
+      }
+      break;
+    }
+    case IntegratorKind::Legacy:
+      throw InputError("integrator", "the legacy loop is not available in this build");
+  }
+  res.y_final = res.integration.y_final;
+  if (res.integration.status == Status::SolverFailure && !res.y_final.empty()) {
+    // No Final record after a failure: the summary describes the last good state.
+    FlightPoint fp;
+    Branch b;
+    b.mode = res.integration.mode_final;
+    sys.evaluate(res.integration.t_final, res.y_final, b, fp);
+    sum.final_mass_kg = fp.mass.mass_kg;
+    sum.flight_time_s = res.integration.t_final;
+    sum.range_m = fp.r_I.x() - v.launch.x0_m;
+    sum.cross_range_m = fp.r_I.y() - v.launch.y0_m;
+    sum.impact_speed_mps = speed(fp);
+  }
+  if (!sum.apogee_from_event) { sum.apogee_m = max_alt; sum.apogee_time_s = max_alt_t; }
+  sum.apogee_above_launch_m = sum.apogee_m - v.launch.altitude_m;
+  switch (res.integration.status) {
+    case Status::TerminalEvent: sum.status = "ok"; break;
+    case Status::Ok: sum.status = "time_limit"; break;
+    case Status::SolverFailure: sum.status = "solver_failure"; break;
+  }
+  sum.message = res.integration.message;
+  return res;
+}
+
+}  // namespace balsim

@@ -1,0 +1,435 @@
+// balsim — CVODE integrator against closed forms (toy systems in integrator_toys.hpp).
+#define BOOST_TEST_MODULE cvode_integrator
+#include <boost/test/unit_test.hpp>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "balsim/error.hpp"
+#include "balsim/integrators/cvode_integrator.hpp"
+#include "integrator_toys.hpp"
+
+using namespace balsim;
+using toys::Captured;
+using toys::kG;
+
+namespace {
+
+CvodeSettings tight(double rtol = 1e-10, double atol = 1e-12) {
+  CvodeSettings s;
+  s.rtol = rtol;
+  s.atol = atol;
+  return s;
+}
+
+Problem make(const OdeSystem& sys, std::vector<double> y0, double t_end) {
+  Problem p;
+  p.system = &sys;
+  p.y0 = std::move(y0);
+  p.t_end = t_end;
+  return p;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(exponential_decay_matches_closed_form) {
+  toys::Decay sys;
+  const Problem p = make(sys, {1.0}, 5.0);
+  const auto r = integrate_cvode(p, tight(), {});
+  BOOST_TEST(r.status == Status::Ok);
+  BOOST_TEST(r.t_final == 5.0);
+  const double rel = std::abs(r.y_final[0] - std::exp(-5.0)) / std::exp(-5.0);
+  BOOST_TEST_MESSAGE("decay: relative error at t = 5: " << rel << ", steps " << r.stats.steps);
+  // rtol = 1e-10 bounds the local error; on this contracting problem the global error
+  // stays near rtol (measured 3.5e-11). 1e-9 = 10 rtol leaves room for other SUNDIALS builds.
+  BOOST_TEST(rel < 1e-9);
+  BOOST_TEST(r.stats.steps > 0);
+  BOOST_TEST(r.stats.rhs_evals >= r.stats.steps);
+}
+
+BOOST_AUTO_TEST_CASE(harmonic_oscillator_matches_closed_form) {
+  toys::Oscillator sys;
+  sys.w = 2.0;
+  const Problem p = make(sys, {1.0, 0.0}, 10.0);  // ~3.2 periods
+  const auto r = integrate_cvode(p, tight(), {});
+  const double ex = std::abs(r.y_final[0] - std::cos(20.0));
+  const double ev = std::abs(r.y_final[1] + 2.0 * std::sin(20.0));
+  BOOST_TEST_MESSAGE("oscillator: |dx| " << ex << " |dv| " << ev);
+  // Undamped: phase error grows linearly, ~rtol per radian; 20 rad → a few 1e-9.
+  BOOST_TEST(ex < 2e-8);
+  BOOST_TEST(ev < 4e-8);
+}
+
+BOOST_AUTO_TEST_CASE(projectile_apogee_and_impact_located_to_1e_9_s) {
+  // Launched upwards at v0 from altitude 0 (z down): apogee when vz rises through 0 at
+  // v0/g, impact when the altitude −z falls through 0 at 2·v0/g. The altitude event's g is
+  // exactly 0 at t0: it must not fire there.
+  toys::Projectile sys;
+  const double v0 = 50.0;
+  Problem p = make(sys, {0.0, -v0}, 100.0);
+  p.state_events.push_back({"apogee", Direction::Rising,
+                            [](double, ConstVec y, int) { return y[1]; }, false, {}});
+  p.state_events.push_back({"impact", Direction::Falling,
+                            [](double, ConstVec y, int) { return -y[0]; }, true, {}});
+  std::vector<Captured> rec;
+  // rtol 1e-12: the located time error is (position error)/|vz| ≈ rtol·H/v0, far below 1e-9.
+  const auto r = integrate_cvode(p, tight(1e-12, 1e-12), toys::capture(rec));
+  BOOST_TEST(r.status == Status::TerminalEvent);
+  BOOST_TEST(r.message == "impact");
+  BOOST_REQUIRE_EQUAL(r.events.size(), 2u);
+  BOOST_TEST(r.events[0].name == "apogee");
+  BOOST_TEST(r.events[1].name == "impact");
+  const double dt_apogee = r.events[0].t - v0 / kG, dt_impact = r.events[1].t - 2 * v0 / kG;
+  BOOST_TEST_MESSAGE("projectile: apogee dt " << dt_apogee << " s, impact dt " << dt_impact << " s");
+  BOOST_TEST(std::abs(dt_apogee) < 1e-9);  // the brief's event-time requirement
+  BOOST_TEST(std::abs(dt_impact) < 1e-9);
+  BOOST_TEST(r.t_final == r.events[1].t);
+  // Apogee height H = v0²/(2g); 1e-9 m ≫ rtol·H ≈ 1.3e-10 m.
+  BOOST_TEST(std::abs(-r.events[0].y[0] - v0 * v0 / (2 * kG)) < 1e-9);
+  BOOST_REQUIRE_EQUAL(rec.size(), 4u);  // Initial, apogee, impact, Final
+  BOOST_TEST(rec.front().kind == RecordKind::Initial);
+  BOOST_TEST(rec[1].kind == RecordKind::Event);
+  BOOST_TEST(rec[1].name == "apogee");
+  BOOST_TEST(rec.back().kind == RecordKind::Final);
+  BOOST_TEST(rec.back().t == r.t_final);
+  BOOST_TEST(r.stats.restarts == 0);  // events without handlers do not restart CVODE
+  BOOST_TEST(r.stats.root_evals > 0);
+}
+
+BOOST_AUTO_TEST_CASE(piecewise_forcing_time_event_uses_left_branch) {
+  // x'' = a for t < 1, 0 after: x(2) = a/2 + a·1, v(2) = a.
+  long wrong = 0;
+  toys::PiecewiseForcing sys;
+  sys.wrong_branch = &wrong;
+  Problem p = make(sys, {0.0, 0.0}, 2.0);
+  p.time_events.push_back({1.0, "", false, {}});  // silent breakpoint
+  std::vector<Captured> rec;
+  const auto r = integrate_cvode(p, tight(), toys::capture(rec));
+  BOOST_TEST(r.status == Status::Ok);
+  BOOST_TEST(wrong == 0);  // never evaluated with the other side's piece
+  const double ex = std::abs(r.y_final[0] - 1.5 * sys.a), ev = std::abs(r.y_final[1] - sys.a);
+  BOOST_TEST_MESSAGE("piecewise: |dx| " << ex << " |dv| " << ev << " restarts " << r.stats.restarts);
+  // "To ~rtol": rtol·|x| with rtol = 1e-10 (measured ~2e-15: the pieces are polynomials).
+  // Using the right piece at t = 1 from the left would cost O(a·h) ≫ this.
+  BOOST_TEST(ex < 1e-10 * 4.5);
+  BOOST_TEST(ev < 1e-10 * 3.0);
+  BOOST_TEST(r.stats.restarts == 1);
+  BOOST_TEST(r.events.empty());  // unnamed events are not reported
+  BOOST_TEST(rec.size() == 2u);  // Initial, Final
+}
+
+BOOST_AUTO_TEST_CASE(switched_relaxation_hits_closed_form_to_rtol) {
+  toys::SwitchedRelaxation sys;
+  Problem p = make(sys, {0.0}, 3.0);
+  p.time_events.push_back({sys.t_switch, "cutoff", false, {}});
+  const auto r = integrate_cvode(p, tight(), {});
+  BOOST_REQUIRE_EQUAL(r.events.size(), 1u);
+  BOOST_TEST(r.events[0].t == 1.0);  // time events are hit exactly
+  const double e1 = std::abs(r.events[0].y[0] - sys.exact(1.0));
+  const double e3 = std::abs(r.y_final[0] - sys.exact(3.0));
+  BOOST_TEST_MESSAGE("relaxation: |dx(1)| " << e1 << " |dx(3)| " << e3);
+  // ~rtol relative (x ~ 0.6): a decade of margin above rtol = 1e-10.
+  BOOST_TEST(e1 < 1e-9);
+  BOOST_TEST(e3 < 1e-9);
+}
+
+BOOST_AUTO_TEST_CASE(launcher_zero_g_does_not_fire_and_apogee_fires_once) {
+  // On the launcher vz ≡ 0 until ignition at t = 1. "apogee" (vz rising through 0) must
+  // fire once at the closed-form time; "drop" (vz falling through 0) must never fire:
+  // vz leaves 0 downwards at ignition but from 0, not from > 0.
+  toys::LauncherRocket sys;
+  Problem p = make(sys, {0.0, 0.0}, 20.0);
+  p.time_events.push_back({sys.t_ign, "ignition", false, {}});
+  p.time_events.push_back({sys.t_bo, "burnout", false, {}});
+  p.state_events.push_back({"apogee", Direction::Rising,
+                            [](double, ConstVec y, int) { return y[1]; }, false, {}});
+  p.state_events.push_back({"drop", Direction::Falling,
+                            [](double, ConstVec y, int) { return y[1]; }, false, {}});
+  const auto r = integrate_cvode(p, tight(1e-12, 1e-12), {});
+  BOOST_REQUIRE_EQUAL(r.events.size(), 3u);
+  BOOST_TEST(r.events[0].name == "ignition");
+  BOOST_TEST(r.events[1].name == "burnout");
+  BOOST_TEST(r.events[2].name == "apogee");
+  BOOST_TEST_MESSAGE("launcher: apogee dt " << r.events[2].t - sys.apogee_time());
+  BOOST_TEST(std::abs(r.events[2].t - sys.apogee_time()) < 1e-9);  // brief's requirement
+  BOOST_TEST(r.events[0].y[1] == 0.0);  // still at rest at ignition
+}
+
+BOOST_AUTO_TEST_CASE(handler_changes_mode_at_apogee) {
+  // After apogee the handler switches to half gravity (mode 1): the fall from H = v0²/2g
+  // takes sqrt(2H/(g/2)) = √2·v0/g, so impact is at (1 + √2)·v0/g.
+  toys::Projectile sys;
+  const double v0 = 40.0;
+  Problem p = make(sys, {0.0, -v0}, 100.0);
+  p.state_events.push_back({"apogee", Direction::Rising,
+                            [](double, ConstVec y, int) { return y[1]; }, false,
+                            [](double, Vec, int& mode) { mode = 1; }});
+  p.state_events.push_back({"impact", Direction::Falling,
+                            [](double, ConstVec y, int) { return -y[0]; }, true, {}});
+  std::vector<Captured> rec;
+  const auto r = integrate_cvode(p, tight(1e-12, 1e-12), toys::capture(rec));
+  BOOST_REQUIRE_EQUAL(r.events.size(), 2u);
+  const double t_exact = (1.0 + std::sqrt(2.0)) * v0 / kG;
+  BOOST_TEST_MESSAGE("mode handler: impact dt " << r.events[1].t - t_exact);
+  BOOST_TEST(std::abs(r.events[1].t - t_exact) < 1e-9);  // brief's event-time requirement
+  BOOST_TEST(r.mode_final == 1);
+  BOOST_TEST(r.stats.restarts == 1);  // one handler → one re-initialisation
+  // The apogee record carries the mode before the handler, the final one the mode after.
+  BOOST_TEST(rec[1].mode == 0);
+  BOOST_TEST(rec.back().mode == 1);
+}
+
+BOOST_AUTO_TEST_CASE(bouncing_ball_handler_changes_state) {
+  // Dropped from h0: impacts at t1 = sqrt(2h0/g), then t_{k+1} = t_k + 2·e^k·v1/g with
+  // v1 = g·t1; the handler reverses and scales vz and counts bounces in the mode.
+  toys::Projectile sys;
+  sys.half_gravity_mode = -1;  // the mode counts bounces here; gravity stays full
+  const double h0 = 10.0, e = 0.5;
+  Problem p = make(sys, {-h0, 0.0}, 4.0);
+  p.state_events.push_back({"bounce", Direction::Falling,
+                            [](double, ConstVec y, int) { return -y[0]; }, false,
+                            [e](double, Vec y, int& mode) { y[1] = -e * y[1]; ++mode; }});
+  const auto r = integrate_cvode(p, tight(1e-12, 1e-12), {});
+  const double t1 = std::sqrt(2 * h0 / kG), v1 = kG * t1;
+  std::vector<double> t_exact{t1};
+  for (int k = 1; t_exact.back() + 2 * std::pow(e, k) * v1 / kG < 4.0; ++k)
+    t_exact.push_back(t_exact.back() + 2 * std::pow(e, k) * v1 / kG);
+  BOOST_REQUIRE_EQUAL(r.events.size(), t_exact.size());  // no bounce reported twice
+  for (std::size_t k = 0; k < t_exact.size(); ++k) {
+    BOOST_TEST_MESSAGE("bounce " << k << ": dt " << r.events[k].t - t_exact[k]);
+    BOOST_TEST(std::abs(r.events[k].t - t_exact[k]) < 1e-9);  // brief's requirement
+  }
+  BOOST_TEST(r.mode_final == static_cast<int>(t_exact.size()));
+  BOOST_TEST(r.stats.restarts == static_cast<long>(t_exact.size()));
+}
+
+BOOST_AUTO_TEST_CASE(event_with_g_stuck_at_zero_is_reported_once) {
+  // g jumps from −1 to exactly 0 at t = 1 and stays 0: one report, not one per restart,
+  // even though the handler forces a re-initialisation at the event. CVODE reports an
+  // exact zero at the end of the step that reaches it (it does not bisect a flat zero),
+  // so the time is only bracketed here; continuous crossings are tested above.
+  toys::Decay sys;
+  Problem p = make(sys, {1.0}, 3.0);
+  int handled = 0;
+  p.state_events.push_back({"step", Direction::Rising,
+                            [](double t, ConstVec, int) { return t < 1.0 ? -1.0 : 0.0; }, false,
+                            [&handled](double, Vec, int&) { ++handled; }});
+  // and one that is identically 0: never fires
+  p.state_events.push_back({"never", Direction::Either,
+                            [](double, ConstVec, int) { return 0.0; }, false, {}});
+  p.time_events.push_back({2.0, "", false, {}});  // a restart with both g at 0
+  const auto r = integrate_cvode(p, tight(), {});
+  BOOST_REQUIRE_EQUAL(r.events.size(), 1u);
+  BOOST_TEST(r.events[0].name == "step");
+  BOOST_TEST(handled == 1);
+  BOOST_TEST_MESSAGE("step event at 1 + " << r.events[0].t - 1.0);
+  BOOST_TEST(r.events[0].t >= 1.0);
+  BOOST_TEST(r.events[0].t < 1.2);  // within the first step after t = 1 (≈ 0.03 s measured)
+  BOOST_TEST(r.status == Status::Ok);
+}
+
+BOOST_AUTO_TEST_CASE(samples_on_grid_in_order_with_events) {
+  toys::Oscillator sys;
+  Problem p = make(sys, {1.0, 0.0}, 2.0);
+  p.sample_dt = 0.25;
+  p.time_events.push_back({0.6, "kick", false, {}});
+  p.time_events.push_back({1.5, "at_sample", false, {}});
+  p.state_events.push_back({"x_zero", Direction::Falling,
+                            [](double, ConstVec y, int) { return y[0]; }, false, {}});
+  std::vector<Captured> rec;
+  const auto r = integrate_cvode(p, tight(), toys::capture(rec));
+  BOOST_TEST(toys::count_kind(rec, RecordKind::Sample) == 8);  // 0.25 … 2.0
+  BOOST_TEST(toys::count_kind(rec, RecordKind::Event) == 3);
+  for (std::size_t i = 1; i < rec.size(); ++i) BOOST_TEST(rec[i].t >= rec[i - 1].t);
+  std::vector<std::string> order;
+  int k = 0;
+  for (const auto& c : rec) {
+    if (c.kind == RecordKind::Sample) {
+      ++k;
+      BOOST_TEST(c.t == 0.25 * k);  // exactly on the grid t0 + k·dt
+      // Dense output is as accurate as the steps: measured ≤ 1.1e-9 (≈ 10 rtol after two
+      // restarts); 5e-9 leaves margin, an off-grid or stale sample would err by ≫ 1e-3.
+      BOOST_TEST(std::abs(c.y[0] - std::cos(c.t)) < 5e-9);
+      order.push_back("s");
+    } else if (c.kind == RecordKind::Event) {
+      order.push_back(c.name);
+    }
+  }
+  // x = cos t falls through 0 at π/2 ≈ 1.571, after the sample at 1.5 and its event.
+  const std::vector<std::string> expected{"s", "s", "kick", "s", "s", "s",
+                                          "s", "at_sample", "x_zero", "s", "s"};
+  BOOST_TEST(order == expected, boost::test_tools::per_element());
+  BOOST_TEST(std::abs(r.events[2].t - M_PI / 2) < 1e-9);  // brief's event-time requirement
+  BOOST_TEST(rec.front().kind == RecordKind::Initial);
+  BOOST_TEST(rec.back().kind == RecordKind::Final);
+  BOOST_TEST(rec.back().t == 2.0);
+}
+
+namespace {
+/// y' = −λ y with λ = 1 before t = 5 and 1e5 after (a breakpoint at 5): Adams with
+/// fixed-point iteration needs h ≲ 1/λ after 5, which a small max_steps cannot afford.
+struct SuddenlyStiff final : OdeSystem {
+  std::size_t size() const override { return 1; }
+  void rhs(double t, ConstVec y, Vec d, const Branch& b) const override {
+    d[0] = -(b.select(t) < 5.0 ? 1.0 : 1e5) * y[0];
+  }
+};
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(solver_failure_is_reported_not_thrown) {
+  SuddenlyStiff sys;
+  Problem p = make(sys, {1.0}, 10.0);
+  p.sample_dt = 1.0;
+  p.time_events.push_back({5.0, "stiffen", false, {}});
+  CvodeSettings s = tight();
+  s.max_steps = 2000;  // plenty per 1-s sample interval before t = 5, far too few after
+  std::vector<Captured> rec;
+  const auto r = integrate_cvode(p, s, toys::capture(rec));
+  BOOST_TEST(r.status == Status::SolverFailure);
+  BOOST_TEST_MESSAGE("failure message: " << r.message << " (t_final " << r.t_final << ")");
+  BOOST_TEST(r.message.find("CVode failed") != std::string::npos);
+  BOOST_TEST(r.message.find("CV_TOO_MUCH_WORK") != std::string::npos);
+  BOOST_TEST(r.t_final >= 5.0);
+  BOOST_TEST(r.t_final < 6.0);  // failed inside the first sample interval after stiffening
+  // Records up to the failure are kept: Initial, samples 1…5, the event, Final.
+  BOOST_TEST(toys::count_kind(rec, RecordKind::Sample) == 5);
+  BOOST_REQUIRE_EQUAL(r.events.size(), 1u);
+  BOOST_TEST(std::abs(r.events[0].y[0] - std::exp(-5.0)) < 1e-12);  // ~rtol·e^-5 accuracy
+  BOOST_TEST(rec.back().kind == RecordKind::Final);
+  BOOST_TEST(rec.back().t == r.t_final);
+  // The last good state decays from e^-5 at rate 1e5: bounded by e^-5 and non-negative
+  // (atol-scale noise allowed).
+  BOOST_TEST(r.y_final[0] <= std::exp(-5.0) + 1e-12);
+  BOOST_TEST(r.y_final[0] >= -1e-10);
+  BOOST_TEST(r.stats.steps >= s.max_steps);
+}
+
+BOOST_AUTO_TEST_CASE(rhs_exception_propagates_with_its_type) {
+  long throws = 0;
+  toys::ThrowingDecay sys;
+  sys.throws = &throws;
+  Problem p = make(sys, {1.0}, 2.0);
+  std::vector<Captured> rec;
+  BOOST_CHECK_THROW(integrate_cvode(p, tight(), toys::capture(rec)), toys::ToyError);
+  BOOST_TEST(rec.size() == 1u);  // only the Initial record was emitted
+  BOOST_TEST(throws == 1);       // the system is not called again once it has thrown
+  // Both methods, and from inside the difference-quotient Jacobian (BDF).
+  throws = 0;
+  CvodeSettings s = tight();
+  s.method = CvodeSettings::Method::Bdf;
+  BOOST_CHECK_THROW(integrate_cvode(p, s, {}), toys::ToyError);
+  BOOST_TEST(throws == 1);
+}
+
+BOOST_AUTO_TEST_CASE(event_function_exception_propagates_with_its_type) {
+  toys::Decay sys;
+  Problem p = make(sys, {1.0}, 2.0);
+  p.state_events.push_back({"bad", Direction::Either,
+                            [](double t, ConstVec y, int) {
+                              if (t > 1.0) throw toys::ToyError("g refused");
+                              return y[0];
+                            },
+                            false, {}});
+  BOOST_CHECK_THROW(integrate_cvode(p, tight(), {}), toys::ToyError);
+}
+
+BOOST_AUTO_TEST_CASE(bdf_solves_stiff_linear_problem) {
+  toys::StiffLinear sys;  // λ = 1e4
+  const Problem p = make(sys, {2.0, 1.0}, 10.0);
+  CvodeSettings s = tight(1e-8, 1e-10);
+  s.method = CvodeSettings::Method::Bdf;
+  const auto r = integrate_cvode(p, s, {});
+  BOOST_TEST(r.status == Status::Ok);
+  const double e1 = std::abs(r.y_final[0] - std::cos(10.0));  // transient e^{-1e5} gone
+  const double e2 = std::abs(r.y_final[1] - std::exp(-10.0));
+  BOOST_TEST_MESSAGE("BDF: steps " << r.stats.steps << " |dy1| " << e1 << " |dy2| " << e2);
+  // rtol 1e-8 on |y| ≤ 1: a decade of global-error growth allowed (measured 2.7e-12, 3e-11).
+  BOOST_TEST(e1 < 1e-7);
+  BOOST_TEST(e2 < 1e-9);  // y2 = e^-10 ≈ 4.5e-5: rtol·y2 + atol ≈ 5e-13 per step, ×~1e3
+  // Explicit-like stability (Adams + fixed point) would need h < 1/λ: > 1e5 steps.
+  BOOST_TEST(r.stats.steps < 5000);
+  BOOST_TEST(r.stats.nonlinear_iterations > 0);
+  s.method = CvodeSettings::Method::Adams;
+  const auto ra = integrate_cvode(p, s, {});
+  BOOST_TEST_MESSAGE("Adams on the same problem: steps " << ra.stats.steps);
+  BOOST_TEST(ra.stats.steps > 10 * r.stats.steps);  // the problem really is stiff
+}
+
+BOOST_AUTO_TEST_CASE(projection_is_measured_and_applied_at_restarts) {
+  toys::UnitRotation sys;
+  Problem p = make(sys, {2.0, 0.0}, 1.0);  // off the circle: first projection corrects by 1
+  p.time_events.push_back({0.5, "", false, {}});
+  const auto r = integrate_cvode(p, tight(), {});
+  BOOST_TEST(r.stats.max_projection == 1.0, boost::test_tools::tolerance(1e-14));
+  BOOST_TEST(std::abs(r.y_final[0] - std::cos(1.0)) < 1e-9);  // ~10 rtol
+  BOOST_TEST(std::abs(r.y_final[1] - std::sin(1.0)) < 1e-9);
+}
+
+namespace {
+/// y' = −y with a probe counting rhs calls (to check SolverStats::rhs_evals).
+struct CountingDecay final : OdeSystem {
+  long* calls = nullptr;
+  std::size_t size() const override { return 1; }
+  void rhs(double, ConstVec y, Vec d, const Branch&) const override {
+    ++*calls;
+    d[0] = -y[0];
+  }
+};
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(stats_sum_over_restarts) {
+  long calls = 0;
+  CountingDecay sys;
+  sys.calls = &calls;
+  Problem p = make(sys, {1.0}, 3.0);
+  for (double t : {0.5, 1.0, 2.0}) p.time_events.push_back({t, "", false, {}});
+  p.time_events.push_back({2.0, "twice", false, {}});  // two events at one time: one restart
+  p.state_events.push_back({"half", Direction::Falling,
+                            [](double, ConstVec y, int) { return y[0] - 0.5; }, false,
+                            [](double, Vec, int& mode) { mode = 7; }});
+  for (auto method : {CvodeSettings::Method::Adams, CvodeSettings::Method::Bdf}) {
+    calls = 0;
+    CvodeSettings s = tight();
+    s.method = method;
+    const auto r = integrate_cvode(p, s, {});
+    BOOST_TEST(r.stats.rhs_evals == calls);  // every call counted once (incl. DQ Jacobians)
+    BOOST_TEST(r.stats.restarts == 4);       // 0.5, ln 2 (handler), 1.0, 2.0
+    BOOST_TEST(r.stats.steps > 0);
+    BOOST_TEST(r.stats.root_evals > 0);
+    BOOST_TEST(r.stats.wall_time_s >= 0.0);
+    BOOST_TEST(r.mode_final == 7);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(time_events_at_t0_t_end_and_terminal) {
+  toys::Decay sys;
+  Problem p = make(sys, {1.0}, 2.0);
+  p.time_events.push_back({2.0, "end", false, {}});
+  p.time_events.push_back({0.0, "start", false, [](double, Vec y, int&) { y[0] = 3.0; }});
+  p.time_events.push_back({5.0, "beyond", false, {}});  // after t_end: ignored
+  auto r = integrate_cvode(p, tight(), {});
+  BOOST_REQUIRE_EQUAL(r.events.size(), 2u);
+  BOOST_TEST(r.events[0].name == "start");
+  BOOST_TEST(r.events[0].y[0] == 1.0);  // recorded before its handler
+  BOOST_TEST(r.events[1].name == "end");
+  BOOST_TEST(r.status == Status::Ok);
+  BOOST_TEST(std::abs(r.y_final[0] - 3.0 * std::exp(-2.0)) < 1e-9);  // handler applied at 0
+  p.time_events.push_back({1.0, "stop", true, {}});
+  r = integrate_cvode(p, tight(), {});
+  BOOST_TEST(r.status == Status::TerminalEvent);
+  BOOST_TEST(r.message == "stop");
+  BOOST_TEST(r.t_final == 1.0);
+}
+
+BOOST_AUTO_TEST_CASE(bad_settings_are_input_errors) {
+  toys::Decay sys;
+  const Problem p = make(sys, {1.0}, 1.0);
+  CvodeSettings s;
+  s.rtol = 0.0;
+  BOOST_CHECK_THROW(integrate_cvode(p, s, {}), InputError);
+  s = CvodeSettings{};
+  s.max_order = 6;
+  s.method = CvodeSettings::Method::Bdf;
+  BOOST_CHECK_THROW(integrate_cvode(p, s, {}), InputError);
+}
