@@ -1,13 +1,9 @@
-// balsim — command-line interface.
-//   balsim run VEHICLE.yaml [options]     fly one vehicle, write trajectory.csv, events.csv, summary.json
-// Exit status: 0 ok, 2 bad input (nothing written), 3 solver failure (what was computed is kept).
+// balsim — command-line interface. `balsim --help` and `balsim <command> --help` document
+// every option. Exit status: 0 ok, 2 bad input (nothing written), 3 solver failure (what was
+// computed is kept), 1 anything else (e.g. an output file could not be written).
 #include <CLI/CLI.hpp>
-#include <fmt/format.h>
 
 #include <cstdio>
-#include <filesystem>
-#include <iostream>
-#include <string>
 
 #include "balsim/cli/commands.hpp"
 #include "balsim/error.hpp"
@@ -16,11 +12,11 @@ int main(int argc, char** argv) {
   CLI::App app{"balsim — six-degree-of-freedom trajectories of multistage ballistic rockets\n"
                "(a reimplementation of BALSIM, DRES SM 1081, 1983). SI units inside; see README.md."};
   app.require_subcommand(1);
-  balsim::cli::RunArgs run_args;
-  CLI::App* run = app.add_subcommand("run", "Fly a vehicle file (YAML) and write its trajectory, events and summary");
-  balsim::cli::add_run_options(*run, run_args);
-  balsim::cli::ExtraCommands extra;
-  balsim::cli::add_extra_commands(app, extra);
+  balsim::cli::Commands commands;
+  balsim::cli::register_run(app, commands);
+  balsim::cli::register_deck_commands(app, commands);
+  balsim::cli::register_converge(app, commands);
+  balsim::cli::register_compare(app, commands);
 
   try {
     app.parse(argc, argv);
@@ -33,8 +29,9 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    if (run->parsed()) return balsim::cli::cmd_run(run_args);
-    return balsim::cli::run_extra_commands(app, extra);
+    for (const auto& c : commands)
+      if (c.app->parsed()) return c.run();
+    return 2;
   } catch (const balsim::InputError& e) {
     std::fprintf(stderr, "balsim: error: %s\n", e.what());
     return 2;

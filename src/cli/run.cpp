@@ -7,15 +7,28 @@
 #include "balsim/cli/commands.hpp"
 #include "balsim/error.hpp"
 #include "balsim/io/output.hpp"
-#include "balsim/io/vehicle_yaml.hpp"
+#include "balsim/io/vehicle_loader.hpp"
 #include "balsim/sim/simulation.hpp"
 
 namespace balsim::cli {
 
+struct RunArgs {
+  std::string vehicle;
+  std::string integrator = "cvode";
+  std::string method = "adams";
+  std::optional<double> rtol, atol, dt_burn, dt_coast, sample_dt, t_stop;
+  bool no_align = false;
+  std::string formulation, attitude;
+  std::string output_dir;
+  bool quiet = false;
+};
+
 namespace fs = std::filesystem;
 
+namespace {
+
 void add_run_options(CLI::App& cmd, RunArgs& a) {
-  cmd.add_option("vehicle", a.vehicle, "Vehicle file (.yaml)")->required();
+  cmd.add_option("vehicle", a.vehicle, "Vehicle file (.yaml) or 1983 BALSIM deck (.dat)")->required();
   cmd.add_option("--integrator", a.integrator, "cvode (default: error-controlled reference) | rk4 (fixed step)")
       ->check(CLI::IsMember({"cvode", "rk4"}));
   cmd.add_option("--method", a.method, "CVODE method: adams (fixed-point, default) | bdf (dense linear solver)")
@@ -46,7 +59,7 @@ void add_run_options(CLI::App& cmd, RunArgs& a) {
 }
 
 int cmd_run(const RunArgs& a) {
-  Vehicle v = load_vehicle_yaml(a.vehicle);
+  Vehicle v = load_vehicle(a.vehicle);
   if (!a.formulation.empty())
     v.sim.formulation = a.formulation == "general"        ? Formulation::General
                         : a.formulation == "axisymmetric" ? Formulation::Axisymmetric
@@ -119,7 +132,13 @@ int cmd_run(const RunArgs& a) {
   return 0;
 }
 
-void add_extra_commands(CLI::App&, ExtraCommands&) {}
-int run_extra_commands(CLI::App&, const ExtraCommands&) { return 2; }
+}  // namespace
+
+void register_run(CLI::App& app, Commands& out) {
+  auto args = std::make_shared<RunArgs>();
+  CLI::App* cmd = app.add_subcommand("run", "Fly a vehicle (YAML file or 1983 deck); write trajectory, events, summary");
+  add_run_options(*cmd, *args);
+  out.push_back({cmd, [args] { return cmd_run(*args); }});
+}
 
 }  // namespace balsim::cli

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
@@ -66,6 +67,7 @@ nlohmann::json summary_json(const Vehicle& v, const FlightResult& r) {
   j["message"] = s.message;
   j["range_m"] = s.range_m;
   j["cross_range_m"] = s.cross_range_m;
+  j["ground_range_m"] = std::hypot(s.range_m, s.cross_range_m);
   j["apogee_m"] = s.apogee_m;
   j["apogee_above_launch_m"] = s.apogee_above_launch_m;
   j["apogee_time_s"] = s.apogee_time_s;
@@ -103,7 +105,8 @@ nlohmann::json summary_json(const Vehicle& v, const FlightResult& r) {
 std::string summary_text(const Vehicle& v, const FlightResult& r) {
   const auto& s = r.summary;
   std::string t = fmt::format("balsim: {} — status {}{}\n", v.name, s.status, s.message.empty() ? "" : " (" + s.message + ")");
-  t += fmt::format("  range            {:14.4f} m      cross range {:12.4f} m\n", s.range_m, s.cross_range_m);
+  t += fmt::format("  range (x_I)      {:14.4f} m      cross range (y_I) {:10.4f} m   ground range {:.4f} m\n",
+                   s.range_m, s.cross_range_m, std::hypot(s.range_m, s.cross_range_m));
   t += fmt::format("  apogee           {:14.4f} m ASL  ({:.4f} m above launch) at {:.4f} s\n", s.apogee_m,
                    s.apogee_above_launch_m, s.apogee_time_s);
   t += fmt::format("  flight time      {:14.4f} s      impact speed {:11.4f} m/s\n", s.flight_time_s, s.impact_speed_mps);

@@ -1,33 +1,28 @@
 // balsim — command implementations behind the CLI (src/cli/*.cpp, linked into the executable).
+// Each command file provides one register_* function that adds its subcommand(s) to the
+// app and the function that runs them; main.cpp calls every register_* in turn.
 #pragma once
 
 #include <CLI/CLI.hpp>
 
+#include <functional>
+#include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace balsim::cli {
 
-struct RunArgs {
-  std::string vehicle;
-  std::string integrator = "cvode";
-  std::string method = "adams";
-  std::optional<double> rtol, atol, dt_burn, dt_coast, sample_dt, t_stop;
-  bool no_align = false;
-  std::string formulation, attitude;
-  std::string output_dir;
-  bool quiet = false;
+/// A registered subcommand and the function that runs it (returns the exit status).
+struct Command {
+  CLI::App* app = nullptr;
+  std::function<int()> run;
 };
+using Commands = std::vector<Command>;
 
-void add_run_options(CLI::App& cmd, RunArgs& a);
-int cmd_run(const RunArgs& a);
-
-/// Further subcommands (converge, import-deck, compare) register here.
-struct ExtraCommands {
-  CLI::App* import_deck = nullptr;
-  std::string deck_in, yaml_out;
-};
-void add_extra_commands(CLI::App& app, ExtraCommands& x);
-int run_extra_commands(CLI::App& app, const ExtraCommands& x);
+void register_run(CLI::App& app, Commands& out);          // src/cli/run.cpp
+void register_deck_commands(CLI::App& app, Commands& out);  // src/cli/deck_commands.cpp (import-deck)
+void register_converge(CLI::App& app, Commands& out);     // src/cli/converge.cpp
+void register_compare(CLI::App& app, Commands& out);      // src/cli/compare.cpp
 
 }  // namespace balsim::cli
