@@ -17,6 +17,7 @@ struct RunArgs {
   std::string integrator = "cvode";
   std::string method = "adams";
   std::optional<double> rtol, atol, dt_burn, dt_coast, sample_dt, t_stop;
+  std::optional<long> max_steps;
   bool no_align = false;
   std::string formulation, attitude;
   std::string output_dir;
@@ -35,6 +36,8 @@ void add_run_options(CLI::App& cmd, RunArgs& a) {
       ->check(CLI::IsMember({"adams", "bdf"}));
   cmd.add_option("--rtol", a.rtol, "CVODE relative tolerance (default 1e-10)")->check(CLI::PositiveNumber);
   cmd.add_option("--atol", a.atol, "CVODE absolute tolerance, SI units, every component (default 1e-8)")
+      ->check(CLI::PositiveNumber);
+  cmd.add_option("--max-steps", a.max_steps, "CVODE: most steps between two output times (default 2000000)")
       ->check(CLI::PositiveNumber);
   cmd.add_option("--dt-burn", a.dt_burn, "rk4 step while any motor burns [s] (DEL2; default from the vehicle file)")
       ->check(CLI::PositiveNumber);
@@ -75,6 +78,7 @@ int cmd_run(const RunArgs& a) {
   opt.integrator = a.integrator == "rk4" ? IntegratorKind::Rk4 : IntegratorKind::Cvode;
   if (a.rtol) opt.cvode.rtol = *a.rtol;
   if (a.atol) opt.cvode.atol = *a.atol;
+  if (a.max_steps) opt.cvode.max_steps = *a.max_steps;
   opt.cvode.method = a.method == "bdf" ? CvodeSettings::Method::Bdf : CvodeSettings::Method::Adams;
   opt.rk4.dt_burn = v.sim.dt_burn_s;
   opt.rk4.dt_coast = v.sim.dt_coast_s;

@@ -1,0 +1,132 @@
+// The `balsim` executable as a user runs it: exit statuses, files written (and not written),
+// the CSV header with units, the summary JSON.
+#define BOOST_TEST_MODULE cli
+#include <boost/test/unit_test.hpp>
+
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <unistd.h>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kBin = BALSIM_BINARY;
+const std::string kSrc = BALSIM_SOURCE_DIR;
+
+int run(const std::string& args, const std::string& log) {
+  const std::string cmd = "'" + kBin + "' " + args + " >'" + log + "' 2>&1";
+  const int st = std::system(cmd.c_str());
+  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream f(p);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("balsim_cli_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  return d;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(help_exits_zero_and_documents_run) {
+  const fs::path d = fresh_dir("help");
+  fs::create_directories(d);
+  BOOST_TEST(run("run --help", (d / "log").string()) == 0);
+  const std::string h = slurp(d / "log");
+  for (const char* opt : {"--integrator", "--rtol", "--atol", "--dt-burn", "--dt-coast", "--sample-dt", "--output-dir",
+                          "--formulation", "--attitude", "--quiet"})
+    BOOST_TEST(h.find(opt) != std::string::npos, "help mentions " << opt);
+  fs::remove_all(d);
+}
+
+BOOST_AUTO_TEST_CASE(run_writes_three_files_with_units) {
+  const fs::path d = fresh_dir("mk66");
+  fs::create_directories(d);
+  const int rc = run("run '" + kSrc + "/vehicles/mk66.yaml' --rtol 1e-8 --output-dir '" + (d / "out").string() + "'",
+                     (d / "log").string());
+  BOOST_REQUIRE_EQUAL(rc, 0);
+  const std::string csv = slurp(d / "out" / "trajectory.csv");
+  const std::string header = csv.substr(0, csv.find('\n'));
+  for (const char* col : {"t [s]", "x [m]", "altitude [m]", "speed [m/s]", "alpha [deg]", "mach [-]", "qbar [Pa]",
+                          "mass [kg]", "thrust [N]", "drag [N]", "xcg [m]"})
+    BOOST_TEST(header.find(col) != std::string::npos, "header has " << col);
+  const std::string ev = slurp(d / "out" / "events.csv");
+  BOOST_TEST(ev.find("ignition:") != std::string::npos);
+  BOOST_TEST(ev.find("burnout:") != std::string::npos);
+  BOOST_TEST(ev.find("rail_exit") != std::string::npos);
+  BOOST_TEST(ev.find("apogee") != std::string::npos);
+  const auto j = nlohmann::json::parse(slurp(d / "out" / "summary.json"));
+  BOOST_TEST(j["status"] == "ok");
+  BOOST_TEST(j["settings"]["rtol"].get<double>() == 1e-8);
+  BOOST_TEST(j["solver_statistics"]["steps"].get<long>() > 0);
+  // No temporary files are left behind by the atomic writes.
+  for (const auto& e : fs::directory_iterator(d / "out"))
+    BOOST_TEST(e.path().filename().string().find(".tmp.") == std::string::npos);
+  fs::remove_all(d);
+}
+
+BOOST_AUTO_TEST_CASE(bad_input_exits_2_and_writes_nothing) {
+  const fs::path d = fresh_dir("bad");
+  fs::create_directories(d);
+  const fs::path bad = d / "bad.yaml";
+  {
+    std::ofstream f(bad);
+    f << "name: broken\nlaunch:\n  rail_length_m: 1.0\n  elevation_deg: banana\n";
+  }
+  const int rc = run("run '" + bad.string() + "' --output-dir '" + (d / "out").string() + "'", (d / "log").string());
+  BOOST_TEST(rc == 2);
+  BOOST_TEST(!fs::exists(d / "out"));
+  const std::string log = slurp(d / "log");
+  BOOST_TEST(log.find("bad.yaml:") != std::string::npos, "message names the file: " << log);
+  // Unknown option and missing file are bad input too.
+  BOOST_TEST(run("run '" + kSrc + "/vehicles/mk66.yaml' --no-such-option", (d / "log2").string()) == 2);
+  BOOST_TEST(run("run '" + (d / "missing.yaml").string() + "'", (d / "log3").string()) == 2);
+  BOOST_TEST(run("run '" + kSrc + "/vehicles/mk66.yaml' --integrator euler", (d / "log4").string()) == 2);
+  fs::remove_all(d);
+}
+
+BOOST_AUTO_TEST_CASE(solver_failure_exits_3_and_keeps_what_was_computed) {
+  // An absurdly tight tolerance with a tiny step budget makes CVODE give up early: the run
+  // must say so (exit 3), keep the rows computed so far and name the failure in summary.json.
+  const fs::path d = fresh_dir("fail");
+  fs::create_directories(d);
+  const int rc = run("run '" + kSrc + "/vehicles/mk66.yaml' --rtol 1e-15 --atol 1e-15 --max-steps 50 --output-dir '" +
+                         (d / "out").string() + "'",
+                     (d / "log").string());
+  BOOST_TEST(rc == 3);
+  const auto j = nlohmann::json::parse(slurp(d / "out" / "summary.json"));
+  BOOST_TEST(j["status"] == "solver_failure");
+  BOOST_TEST(j["failure"]["reason"].get<std::string>().find("CVode") != std::string::npos);
+  BOOST_TEST(j["failure"]["last_good_state"].size() > 10u);
+  const std::string csv = slurp(d / "out" / "trajectory.csv");
+  BOOST_TEST(std::count(csv.begin(), csv.end(), '\n') >= 2);  // header + at least the initial row
+  BOOST_TEST(slurp(d / "log").find("last good state at t =") != std::string::npos);
+  fs::remove_all(d);
+}
+
+BOOST_AUTO_TEST_CASE(deck_runs_directly) {
+  const fs::path d = fresh_dir("deck");
+  fs::create_directories(d);
+  BOOST_TEST(run("run '" + kSrc + "/tests/fixtures/single_stage.dat' -q --output-dir '" + (d / "out").string() + "'",
+                 (d / "log").string()) == 0);
+  BOOST_TEST(fs::exists(d / "out" / "summary.json"));
+  BOOST_TEST(run("run '" + kSrc + "/tests/fixtures/bad_letter.dat' --output-dir '" + (d / "out2").string() + "'",
+                 (d / "log2").string()) == 2);
+  BOOST_TEST(!fs::exists(d / "out2"));
+  fs::remove_all(d);
+}
