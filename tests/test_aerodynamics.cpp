@@ -154,3 +154,39 @@ BOOST_AUTO_TEST_CASE(pseudo_fin_by_hand) {
   BOOST_TEST(o.moment_B.y() - o0.moment_B.y() == dZ * (1.2 - 0.7), boost::test_tools::tolerance(1e-9));
   BOOST_TEST(o.moment_B.z() - o0.moment_B.z() == -dY * (1.2 - 0.7), boost::test_tools::tolerance(1e-9));
 }
+
+// drag_axis: airspeed (a sphere): the C_D force is −C_D q S V_B/V, whatever the body attitude;
+// with C_Nα = 0 and the cp at the cg there is no other force and no moment.
+BOOST_AUTO_TEST_CASE(drag_along_airspeed_opposes_the_airspeed) {
+  AeroSpec s;
+  s.ref_diameter_m = 0.1524;
+  s.ref_area_m2 = 0.018;
+  s.mach = {0.0, 2.0};
+  s.cd = {0.1, 0.1};
+  s.cn_alpha = {0.0, 0.0};
+  s.xcp_m = {0.0, 0.0};
+  s.drag_axis = DragAxis::Airspeed;
+  const Aerodynamics a(s);
+  AeroInput in;
+  in.airspeed_B = Vec3(-30.0, 40.0, 120.0);  // |V| = 130 m/s, mostly along +z_B, u < 0
+  in.density = 0.5;
+  in.sound_speed = 300.0;
+  in.cg_R = Vec3(0.0, 0.0, 0.0);
+  AeroOutput out;
+  a.evaluate(in, out);
+  const double qS = 0.5 * 0.5 * 130.0 * 130.0 * 0.018;
+  // Tolerance 1e-12 relative: a handful of double operations on O(1) numbers.
+  BOOST_TEST(out.drag_N == 0.1 * qS, boost::test_tools::tolerance(1e-12));
+  const Vec3 expect = -0.1 * qS / 130.0 * in.airspeed_B;
+  BOOST_TEST((out.force_B - expect).norm() <= 1e-12 * expect.norm());
+  BOOST_TEST(out.moment_B.norm() <= 1e-12 * expect.norm());
+  // The default (BALSIM's axial drag) puts the same magnitude along −x_B instead.
+  s.drag_axis = DragAxis::Body;
+  const Aerodynamics b(s);
+  b.evaluate(in, out);
+  BOOST_TEST((out.force_B - Vec3(-0.1 * qS, 0.0, 0.0)).norm() <= 1e-12 * qS);
+  // At V = 0 the airspeed direction is undefined: the force is exactly zero, not NaN.
+  in.airspeed_B.setZero();
+  a.evaluate(in, out);
+  BOOST_TEST(out.force_B.norm() == 0.0);
+}

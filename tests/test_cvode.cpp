@@ -69,9 +69,9 @@ BOOST_AUTO_TEST_CASE(projectile_apogee_and_impact_located_to_1e_9_s) {
   const double v0 = 50.0;
   Problem p = make(sys, {0.0, -v0}, 100.0);
   p.state_events.push_back({"apogee", Direction::Rising,
-                            [](double, ConstVec y, int) { return y[1]; }, false, {}});
+                            [](double, ConstVec y, const Branch&) { return y[1]; }, false, {}});
   p.state_events.push_back({"impact", Direction::Falling,
-                            [](double, ConstVec y, int) { return -y[0]; }, true, {}});
+                            [](double, ConstVec y, const Branch&) { return -y[0]; }, true, {}});
   std::vector<Captured> rec;
   // rtol 1e-12: the located time error is (position error)/|vz| ≈ rtol·H/v0, far below 1e-9.
   const auto r = integrate_cvode(p, tight(1e-12, 1e-12), toys::capture(rec));
@@ -143,9 +143,9 @@ BOOST_AUTO_TEST_CASE(launcher_zero_g_does_not_fire_and_apogee_fires_once) {
   p.time_events.push_back({sys.t_ign, "ignition", false, {}});
   p.time_events.push_back({sys.t_bo, "burnout", false, {}});
   p.state_events.push_back({"apogee", Direction::Rising,
-                            [](double, ConstVec y, int) { return y[1]; }, false, {}});
+                            [](double, ConstVec y, const Branch&) { return y[1]; }, false, {}});
   p.state_events.push_back({"drop", Direction::Falling,
-                            [](double, ConstVec y, int) { return y[1]; }, false, {}});
+                            [](double, ConstVec y, const Branch&) { return y[1]; }, false, {}});
   const auto r = integrate_cvode(p, tight(1e-12, 1e-12), {});
   BOOST_REQUIRE_EQUAL(r.events.size(), 3u);
   BOOST_TEST(r.events[0].name == "ignition");
@@ -163,10 +163,10 @@ BOOST_AUTO_TEST_CASE(handler_changes_mode_at_apogee) {
   const double v0 = 40.0;
   Problem p = make(sys, {0.0, -v0}, 100.0);
   p.state_events.push_back({"apogee", Direction::Rising,
-                            [](double, ConstVec y, int) { return y[1]; }, false,
+                            [](double, ConstVec y, const Branch&) { return y[1]; }, false,
                             [](double, Vec, int& mode) { mode = 1; }});
   p.state_events.push_back({"impact", Direction::Falling,
-                            [](double, ConstVec y, int) { return -y[0]; }, true, {}});
+                            [](double, ConstVec y, const Branch&) { return -y[0]; }, true, {}});
   std::vector<Captured> rec;
   const auto r = integrate_cvode(p, tight(1e-12, 1e-12), toys::capture(rec));
   BOOST_REQUIRE_EQUAL(r.events.size(), 2u);
@@ -188,7 +188,7 @@ BOOST_AUTO_TEST_CASE(bouncing_ball_handler_changes_state) {
   const double h0 = 10.0, e = 0.5;
   Problem p = make(sys, {-h0, 0.0}, 4.0);
   p.state_events.push_back({"bounce", Direction::Falling,
-                            [](double, ConstVec y, int) { return -y[0]; }, false,
+                            [](double, ConstVec y, const Branch&) { return -y[0]; }, false,
                             [e](double, Vec y, int& mode) { y[1] = -e * y[1]; ++mode; }});
   const auto r = integrate_cvode(p, tight(1e-12, 1e-12), {});
   const double t1 = std::sqrt(2 * h0 / kG), v1 = kG * t1;
@@ -213,11 +213,11 @@ BOOST_AUTO_TEST_CASE(event_with_g_stuck_at_zero_is_reported_once) {
   Problem p = make(sys, {1.0}, 3.0);
   int handled = 0;
   p.state_events.push_back({"step", Direction::Rising,
-                            [](double t, ConstVec, int) { return t < 1.0 ? -1.0 : 0.0; }, false,
+                            [](double t, ConstVec, const Branch&) { return t < 1.0 ? -1.0 : 0.0; }, false,
                             [&handled](double, Vec, int&) { ++handled; }});
   // and one that is identically 0: never fires
   p.state_events.push_back({"never", Direction::Either,
-                            [](double, ConstVec, int) { return 0.0; }, false, {}});
+                            [](double, ConstVec, const Branch&) { return 0.0; }, false, {}});
   p.time_events.push_back({2.0, "", false, {}});  // a restart with both g at 0
   const auto r = integrate_cvode(p, tight(), {});
   BOOST_REQUIRE_EQUAL(r.events.size(), 1u);
@@ -236,7 +236,7 @@ BOOST_AUTO_TEST_CASE(samples_on_grid_in_order_with_events) {
   p.time_events.push_back({0.6, "kick", false, {}});
   p.time_events.push_back({1.5, "at_sample", false, {}});
   p.state_events.push_back({"x_zero", Direction::Falling,
-                            [](double, ConstVec y, int) { return y[0]; }, false, {}});
+                            [](double, ConstVec y, const Branch&) { return y[0]; }, false, {}});
   std::vector<Captured> rec;
   const auto r = integrate_cvode(p, tight(), toys::capture(rec));
   BOOST_TEST(toys::count_kind(rec, RecordKind::Sample) == 8);  // 0.25 … 2.0
@@ -326,7 +326,7 @@ BOOST_AUTO_TEST_CASE(event_function_exception_propagates_with_its_type) {
   toys::Decay sys;
   Problem p = make(sys, {1.0}, 2.0);
   p.state_events.push_back({"bad", Direction::Either,
-                            [](double t, ConstVec y, int) {
+                            [](double t, ConstVec y, const Branch&) {
                               if (t > 1.0) throw toys::ToyError("g refused");
                               return y[0];
                             },
@@ -386,7 +386,7 @@ BOOST_AUTO_TEST_CASE(stats_sum_over_restarts) {
   for (double t : {0.5, 1.0, 2.0}) p.time_events.push_back({t, "", false, {}});
   p.time_events.push_back({2.0, "twice", false, {}});  // two events at one time: one restart
   p.state_events.push_back({"half", Direction::Falling,
-                            [](double, ConstVec y, int) { return y[0] - 0.5; }, false,
+                            [](double, ConstVec y, const Branch&) { return y[0] - 0.5; }, false,
                             [](double, Vec, int& mode) { mode = 7; }});
   for (auto method : {CvodeSettings::Method::Adams, CvodeSettings::Method::Bdf}) {
     calls = 0;

@@ -89,9 +89,9 @@ BOOST_AUTO_TEST_CASE(projectile_events_exact) {
   const double v0 = 50.0;
   Problem p = make(sys, {0.0, -v0}, 100.0);
   p.state_events.push_back({"apogee", Direction::Rising,
-                            [](double, ConstVec y, int) { return y[1]; }, false, {}});
+                            [](double, ConstVec y, const Branch&) { return y[1]; }, false, {}});
   p.state_events.push_back({"impact", Direction::Falling,
-                            [](double, ConstVec y, int) { return -y[0]; }, true, {}});
+                            [](double, ConstVec y, const Branch&) { return -y[0]; }, true, {}});
   const auto r = integrate_rk4(p, steps(0.03), {});
   BOOST_TEST(r.status == Status::TerminalEvent);
   BOOST_TEST(r.message == "impact");
@@ -151,10 +151,10 @@ BOOST_AUTO_TEST_CASE(handler_changes_mode_at_apogee) {
   const double v0 = 40.0;
   Problem p = make(sys, {0.0, -v0}, 100.0);
   p.state_events.push_back({"apogee", Direction::Rising,
-                            [](double, ConstVec y, int) { return y[1]; }, false,
+                            [](double, ConstVec y, const Branch&) { return y[1]; }, false,
                             [](double, Vec, int& mode) { mode = 1; }});
   p.state_events.push_back({"impact", Direction::Falling,
-                            [](double, ConstVec y, int) { return -y[0]; }, true, {}});
+                            [](double, ConstVec y, const Branch&) { return -y[0]; }, true, {}});
   std::vector<Captured> rec;
   const auto r = integrate_rk4(p, steps(0.03), toys::capture(rec));
   BOOST_REQUIRE_EQUAL(r.events.size(), 2u);
@@ -172,7 +172,7 @@ BOOST_AUTO_TEST_CASE(bouncing_ball_handler_changes_state) {
   const double h0 = 10.0, e = 0.5;
   Problem p = make(sys, {-h0, 0.0}, 4.0);
   p.state_events.push_back({"bounce", Direction::Falling,
-                            [](double, ConstVec y, int) { return -y[0]; }, false,
+                            [](double, ConstVec y, const Branch&) { return -y[0]; }, false,
                             [e](double, Vec y, int& mode) { y[1] = -e * y[1]; ++mode; }});
   const auto r = integrate_rk4(p, steps(0.01), {});
   const double t1 = std::sqrt(2 * h0 / kG), v1 = kG * t1;
@@ -192,10 +192,10 @@ BOOST_AUTO_TEST_CASE(step_function_g_located_once_and_zero_g_never_fires) {
   Problem p = make(sys, {1.0}, 3.0);
   int handled = 0;
   p.state_events.push_back({"step", Direction::Rising,
-                            [](double t, ConstVec, int) { return t < 1.0 ? -1.0 : 0.0; }, false,
+                            [](double t, ConstVec, const Branch&) { return t < 1.0 ? -1.0 : 0.0; }, false,
                             [&handled](double, Vec, int&) { ++handled; }});
   p.state_events.push_back({"never", Direction::Either,
-                            [](double, ConstVec, int) { return 0.0; }, false, {}});
+                            [](double, ConstVec, const Branch&) { return 0.0; }, false, {}});
   const auto r = integrate_rk4(p, steps(0.03), {});
   BOOST_REQUIRE_EQUAL(r.events.size(), 1u);
   BOOST_TEST(handled == 1);
@@ -210,9 +210,9 @@ BOOST_AUTO_TEST_CASE(launcher_zero_g_does_not_fire_and_apogee_fires_once) {
   p.time_events.push_back({sys.t_ign, "ignition", false, {}});
   p.time_events.push_back({sys.t_bo, "burnout", false, {}});
   p.state_events.push_back({"apogee", Direction::Rising,
-                            [](double, ConstVec y, int) { return y[1]; }, false, {}});
+                            [](double, ConstVec y, const Branch&) { return y[1]; }, false, {}});
   p.state_events.push_back({"drop", Direction::Falling,
-                            [](double, ConstVec y, int) { return y[1]; }, false, {}});
+                            [](double, ConstVec y, const Branch&) { return y[1]; }, false, {}});
   const auto r = integrate_rk4(p, steps(0.03), {});
   BOOST_REQUIRE_EQUAL(r.events.size(), 3u);
   BOOST_TEST(r.events[2].name == "apogee");
@@ -225,7 +225,7 @@ BOOST_AUTO_TEST_CASE(samples_are_exact_rk4_partial_steps_in_order) {
   p.sample_dt = 0.25;  // not a multiple of dt = 0.1
   p.time_events.push_back({0.5, "half", false, {}});
   p.state_events.push_back({"y_below_0.6", Direction::Falling,
-                            [](double, ConstVec y, int) { return y[0] - 0.6; }, false, {}});
+                            [](double, ConstVec y, const Branch&) { return y[0] - 0.6; }, false, {}});
   std::vector<Captured> rec;
   const auto r = integrate_rk4(p, steps(0.1), toys::capture(rec));
   BOOST_TEST(toys::count_kind(rec, RecordKind::Sample) == 4);

@@ -59,6 +59,7 @@ BOOST_AUTO_TEST_CASE(minimal_file_loads_with_si_values_and_defaults) {
   BOOST_TEST(v.aero.cnr == v.aero.cmq);                    // cnr defaults to cmq
   BOOST_TEST(v.aero.ref_area_m2 == kPi / 4 * 0.1 * 0.1);   // same expression as the loader
   BOOST_TEST(v.aero.fxcd == 1.0);
+  BOOST_TEST((v.aero.drag_axis == DragAxis::Body));  // BALSIM's axial drag by default
   BOOST_TEST(v.aero.pf_efficiency == 0.0);  // no pseudo_fin block → no pseudo fin
   BOOST_TEST(v.stages[0].name == "stage1");
   BOOST_TEST(v.stages[0].motor_count == 1);
@@ -92,7 +93,8 @@ payload: {mass_kg: 1.5, cg: {x_m: 0.3, r_m: 0.02, phi_deg: 180}}
   t = edit(t, "    columns: [mach, cd, cn_alpha, xcp_m]\n    rows:\n      - [0.0, 0.5, 10.0, 1.5]\n      - [2.0, 0.6, 9.0, 1.6]",
            "    columns: [xcp_m, mach, cn_beta, cd, cn_alpha]\n    rows:\n      - [1.5, 0.0, 9.5, 0.5, 10.0]\n      - [1.6, 2.0, 8.5, 0.6, 9.0]");
   t = edit(t, "  cmq: -500\n", "  cmq: -500\n  cnr: -510\n  fxcd: 1.1\n  fxcn: 0.9\n  dxcp_m: 0.05\n"
-              "  cl_delta: 2.0\n  fin_cant_deg: 0.5\n  pseudo_fin: {cl_alpha: 0.3, x_m: 1.9}\n");
+              "  cl_delta: 2.0\n  fin_cant_deg: 0.5\n  pseudo_fin: {cl_alpha: 0.3, x_m: 1.9}\n"
+              "  drag_axis: airspeed\n");
   t = edit(t, "    thrust:\n", "    thrust_factor: 1.02\n    time_factor: 0.98\n    thrust:\n");
   t = edit(t, "    propellant_cg: {x_m: 1.5}\n", "    propellant_cg: {x_m: 1.5}\n    count: 3\n"
               "    theta_deg: 1\n    delta_deg: 2\n    nozzle_torque_m: 0.001\n    plume_drag: 0.8\n"
@@ -111,6 +113,7 @@ payload: {mass_kg: 1.5, cg: {x_m: 0.3, r_m: 0.02, phi_deg: 180}}
   BOOST_TEST(v.aero.cn_beta == std::vector<double>({9.5, 8.5}));
   BOOST_TEST(v.aero.xcp_m == std::vector<double>({1.5, 1.6}));
   BOOST_TEST(v.aero.cnr == -510.0);
+  BOOST_TEST((v.aero.drag_axis == DragAxis::Airspeed));
   BOOST_TEST(v.aero.pf_efficiency == 1.0);  // documented default inside a pseudo_fin block
   BOOST_TEST(v.aero.pf_cant_rad == 0.0);
   BOOST_TEST(v.motor_types[0].time_factor == 0.98);

@@ -146,6 +146,7 @@ inline void same_vehicle(const balsim::Vehicle& a, const balsim::Vehicle& b) {
   BOOST_TEST(aa.cn_alpha == ab.cn_alpha);
   BOOST_TEST(aa.cn_beta == ab.cn_beta);
   BOOST_TEST(aa.xcp_m == ab.xcp_m);
+  BOOST_TEST((aa.drag_axis == ab.drag_axis));
   BOOST_TEST(aa.fxcd == ab.fxcd);
   BOOST_TEST(aa.fxcn == ab.fxcn);
   BOOST_TEST(aa.dxcp_m == ab.dxcp_m);

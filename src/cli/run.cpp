@@ -1,13 +1,17 @@
 // `balsim run`: load, override, fly, write (atomically), print.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 
 #include "balsim/cli/commands.hpp"
 #include "balsim/error.hpp"
 #include "balsim/io/output.hpp"
+#include "balsim/io/tables.hpp"
 #include "balsim/io/vehicle_loader.hpp"
+#include "balsim/sim/error_estimate.hpp"
+#include "balsim/sim/cases.hpp"
 #include "balsim/sim/simulation.hpp"
 
 namespace balsim::cli {
@@ -22,6 +26,9 @@ struct RunArgs {
   std::string formulation, attitude;
   std::string output_dir;
   bool quiet = false;
+  int tables = -1;     // --tables N (OUTPU tables 1..N); -1: the deck's NCOUT, else none
+  std::string units;   // --units metric|imperial; "": the deck's NCOUT, else metric
+  bool error_estimate = false;  // --error-estimate (src/sim/error_estimate.cpp)
 };
 
 namespace fs = std::filesystem;
@@ -30,8 +37,10 @@ namespace {
 
 void add_run_options(CLI::App& cmd, RunArgs& a) {
   cmd.add_option("vehicle", a.vehicle, "Vehicle file (.yaml) or 1983 BALSIM deck (.dat)")->required();
-  cmd.add_option("--integrator", a.integrator, "cvode (default: error-controlled reference) | rk4 (fixed step)")
-      ->check(CLI::IsMember({"cvode", "rk4"}));
+  cmd.add_option("--integrator", a.integrator,
+                 "cvode (default: error-controlled reference) | rk4 (fixed step) |\n"
+                 "legacy (the 1983 main loop at DEL1/DEL2, docs/legacy.md)")
+      ->check(CLI::IsMember({"cvode", "rk4", "legacy"}));
   cmd.add_option("--method", a.method, "CVODE method: adams (fixed-point, default) | bdf (dense linear solver)")
       ->check(CLI::IsMember({"adams", "bdf"}));
   cmd.add_option("--rtol", a.rtol, "CVODE relative tolerance (default 1e-10)")->check(CLI::PositiveNumber);
@@ -55,14 +64,26 @@ void add_run_options(CLI::App& cmd, RunArgs& a) {
       ->check(CLI::IsMember({"quaternion", "euler"}));
   cmd.add_option("--output-dir", a.output_dir, "where to write the files (default out/<vehicle>)");
   cmd.add_flag("-q,--quiet", a.quiet, "print nothing on success");
+  cmd.add_option("--tables", a.tables,
+                 "write tables 1..N (0-6) of the 1983 program's OUTPU to DIR/tables.txt, at the sample interval\n"
+                 "(default: a deck's NCOUT = IJ gives N = J; YAML: none); docs/output-tables.md")
+      ->check(CLI::Range(0, 6));
+  cmd.add_option("--units", a.units, "units of tables.txt and the summary table: metric | imperial\n"
+                                     "(default: a deck's NCOUT >= 10 metric, else imperial; YAML: metric)")
+      ->check(CLI::IsMember({"metric", "imperial"}));
+  cmd.add_flag("--error-estimate", a.error_estimate,
+               "rerun more accurately (cvode: rtol/100, atol/100; rk4: dt/2, Richardson) and report every summary\n"
+               "quantity with its estimated integration error (summary.json: {\"value\", \"error_estimate\"})");
   cmd.footer(
       "Writes DIR/trajectory.csv (one row per sample and per event, units in the header),\n"
-      "DIR/events.csv and DIR/summary.json. Exit 0 ok, 2 bad input (nothing written),\n"
+      "DIR/events.csv, DIR/summary.json (and DIR/tables.txt with --tables) and the summary table\n"
+      "DIR/cases.csv. A file with `cases:` (or a deck with NFIN > 1) runs every case and writes\n"
+      "each case's files to DIR/<case>/. Exit 0 ok, 2 bad input (nothing written),\n"
       "3 solver failure (the trajectory up to the failure is written, reason in summary.json).");
 }
 
-int cmd_run(const RunArgs& a) {
-  Vehicle v = load_vehicle(a.vehicle);
+/// The command line's overrides of the vehicle file (applied to every case).
+void apply_overrides(const RunArgs& a, Vehicle& v) {
   if (!a.formulation.empty())
     v.sim.formulation = a.formulation == "general"        ? Formulation::General
                         : a.formulation == "axisymmetric" ? Formulation::Axisymmetric
@@ -72,10 +93,28 @@ int cmd_run(const RunArgs& a) {
   if (a.sample_dt) v.sim.sample_dt_s = *a.sample_dt;
   if (a.dt_burn) v.sim.dt_burn_s = *a.dt_burn;
   if (a.dt_coast) v.sim.dt_coast_s = *a.dt_coast;
+}
+
+/// How one case of a run is written and reported.
+struct CaseOutput {
+  std::string case_name;  ///< "" for the one case of a file without cases
+  int tables = 0;         ///< OUTPU tables 1..tables to tables.txt
+  UnitSystem units = UnitSystem::Metric;
+};
+
+/// Flies one case (command-line overrides applied) and writes its files to `dir`; returns the
+/// exit status (0 or 3) and the flight's summary.
+int run_case(const RunArgs& a, const Vehicle& v, const fs::path& dir, const CaseOutput& out,
+             FlightSummary& summary_out) {
   const SixDof sys(v);  // validates
 
   RunOptions opt;
-  opt.integrator = a.integrator == "rk4" ? IntegratorKind::Rk4 : IntegratorKind::Cvode;
+  opt.integrator = a.integrator == "rk4"      ? IntegratorKind::Rk4
+                   : a.integrator == "legacy" ? IntegratorKind::Legacy
+                                              : IntegratorKind::Cvode;
+  opt.legacy.dt_burn = v.sim.dt_burn_s;  // legacy: DEL2, DEL1, DELPT of the vehicle (after overrides)
+  opt.legacy.dt_coast = v.sim.dt_coast_s;
+  opt.legacy.output_dt = v.sim.sample_dt_s;
   if (a.rtol) opt.cvode.rtol = *a.rtol;
   if (a.atol) opt.cvode.atol = *a.atol;
   if (a.max_steps) opt.cvode.max_steps = *a.max_steps;
@@ -87,7 +126,6 @@ int cmd_run(const RunArgs& a) {
 
   const FlightResult r = simulate(sys, opt);
 
-  const fs::path dir = a.output_dir.empty() ? fs::path("out") / v.name : fs::path(a.output_dir);
   nlohmann::json j = summary_json(v, r);
   nlohmann::json settings = {{"integrator", integrator_name(opt.integrator)},
                              {"formulation", v.sim.formulation == Formulation::General        ? "general"
@@ -104,19 +142,30 @@ int cmd_run(const RunArgs& a) {
   } else {
     settings["dt_burn_s"] = opt.rk4.dt_burn;
     settings["dt_coast_s"] = opt.rk4.dt_coast;
-    settings["align_to_discontinuities"] = opt.rk4.align;
+    settings["align_to_discontinuities"] = opt.integrator == IntegratorKind::Rk4 && opt.rk4.align;
   }
   j["settings"] = settings;
   j["integrator"] = integrator_name(opt.integrator);
+  if (r.summary.listing_values)
+    j["legacy_note"] = "range_m = final XI, apogee_m = largest ALT above sea level, max_mach, max_qbar_pa: the "
+                       "1983 loop's own values, sampled at full steps (docs/legacy.md)";
+  std::optional<ErrorEstimateReport> est;
+  if (a.error_estimate) {
+    est = estimate_run_errors(sys, opt, r);
+    apply_error_estimates(j, *est);
+  }
   if (r.summary.status == "solver_failure") {
     nlohmann::json state;
     const auto names = sys.layout().names();
     for (std::size_t i = 0; i < names.size() && i < r.y_final.size(); ++i) state[names[i]] = r.y_final[i];
     j["failure"] = {{"t_s", r.integration.t_final}, {"reason", r.summary.message}, {"last_good_state", state}};
   }
+  if (!out.case_name.empty()) j["case"] = out.case_name;
   write_file_atomic(dir / "trajectory.csv", trajectory_csv(r));
   write_file_atomic(dir / "events.csv", events_csv(r));
   write_file_atomic(dir / "summary.json", j.dump(2) + "\n");
+  if (out.tables > 0) write_file_atomic(dir / "tables.txt", tables_text(sys, r, out.tables, out.units, out.case_name));
+  summary_out = r.summary;
 
   if (r.summary.status == "solver_failure") {
     std::cerr << "balsim: solver failure: " << r.summary.message << "\n";
@@ -130,10 +179,49 @@ int cmd_run(const RunArgs& a) {
     return 3;
   }
   if (!a.quiet) {
+    if (!out.case_name.empty()) std::cout << "case " << out.case_name << ":\n";
     std::cout << summary_text(v, r);
-    std::cout << "  wrote " << (dir / "trajectory.csv").string() << ", events.csv, summary.json\n";
+    if (est) std::cout << error_estimate_text(*est);
+    std::cout << "  wrote " << (dir / "trajectory.csv").string() << ", events.csv, summary.json"
+              << (out.tables > 0 ? ", tables.txt" : "") << "\n";
   }
   return 0;
+}
+
+/// All cases of the input (sim/cases.hpp): every case is converted and checked before the
+/// first flies, so bad input writes nothing; then each flies, and the OUTAB summary table
+/// goes to DIR/cases.csv (and, for several cases, to the terminal).
+int cmd_run(const RunArgs& a) {
+  if (a.error_estimate && a.integrator == "legacy")  // checked before anything flies or is written
+    throw InputError("--error-estimate", "not available for the legacy integrator (use cvode or rk4)");
+  CaseSet set = load_cases(a.vehicle);
+  for (RunCase& c : set.cases) {
+    apply_overrides(a, c.vehicle);
+    try {
+      const SixDof check(c.vehicle);
+    } catch (const InputError& e) {
+      if (!set.named || !e.file().empty()) throw;
+      throw InputError("case '" + c.name + "' (" + c.origin + ")", e.what());
+    }
+  }
+  CaseOutput out;
+  out.tables = a.tables >= 0 ? a.tables : set.deck_ncout ? ncout_tables(*set.deck_ncout) : 0;
+  out.units = !a.units.empty()  ? (a.units == "imperial" ? UnitSystem::Imperial : UnitSystem::Metric)
+              : set.deck_ncout ? ncout_units(*set.deck_ncout)
+                               : UnitSystem::Metric;
+  const fs::path root = a.output_dir.empty() ? fs::path("out") / set.cases.front().vehicle.name : fs::path(a.output_dir);
+  std::vector<CaseOutcome> outcomes;
+  int status = 0;
+  for (const RunCase& c : set.cases) {
+    out.case_name = set.named ? c.name : "";
+    FlightSummary s;
+    status = std::max(status, run_case(a, c.vehicle, set.named ? root / c.name : root, out, s));
+    outcomes.push_back({c.name, s});
+  }
+  write_file_atomic(root / "cases.csv", cases_csv(outcomes));
+  if (!a.quiet && set.named)
+    std::cout << "\n" << outab_text(outcomes, out.units) << "  wrote " << (root / "cases.csv").string() << "\n";
+  return status;
 }
 
 }  // namespace

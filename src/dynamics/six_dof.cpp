@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "balsim/error.hpp"
 
@@ -94,10 +95,45 @@ void SixDof::project(Vec y) const {
 
 void SixDof::rhs(double t, ConstVec y, Vec ydot, const Branch& branch) const {
   FlightPoint fp;
-  evaluate(t, y, branch, fp, ydot);
+  evaluate_impl(t, y, branch, fp, ydot, nullptr, /*rhs_only=*/true);
 }
 
 void SixDof::evaluate(double t, ConstVec y, const Branch& branch, FlightPoint& fp, Vec ydot) const {
+  evaluate_impl(t, y, branch, fp, ydot, nullptr);
+}
+
+void SixDof::evaluate(double t, ConstVec y, const Branch& branch, FlightPoint& fp, Vec ydot,
+                      const LegacyPass& pass) const {
+  if (pass.block == nullptr) throw std::invalid_argument("SixDof::evaluate: LegacyPass without a block");
+  evaluate_impl(t, y, branch, fp, ydot, &pass);
+}
+
+FrozenBlock SixDof::block(double t, ConstVec y, double t_branch) const {
+  // Statements 300–331: WTSD, THR, LOMO, CDRAG for every stage at TIME, then WGHT, XCGT, XIX…
+  // and XIDX… from WTS (the propellant of this pass's state) and WTSD.
+  const StateLayout& S = layout_;
+  const std::size_t ns = S.n_stages;
+  const double tb = std::isnan(t_branch) ? t : t_branch;
+  FrozenBlock b;
+  b.t = t;
+  std::array<double, kMaxStages> mp{};
+  for (std::size_t i = 0; i < ns; ++i) mp[i] = std::max(0.0, y[S.m_prop + i]);
+  for (std::size_t i = 0; i < ns; ++i) b.flow_kgps[i] = propulsion_->stage_at(i, tb, t).flow_kgps;
+  mass_->evaluate(std::span<const double>(mp.data(), ns), std::span<const double>(b.flow_kgps.data(), ns), b.mass);
+  propulsion_->evaluate(tb, t, b.mass.cg_R, b.thrust, std::span<double>(b.flow_kgps.data(), ns));
+  for (std::size_t i = 0; i < ns; ++i) {
+    // 302/304: IF(TIME−TIG) <0 off; IF(TIME−TIG−TTHRT(L)·CTHRT) ≤ 0 on — both ends inclusive.
+    const double tig = propulsion_->ignition_time(i), tbo = propulsion_->burnout_time(i);
+    b.on[i] = !vehicle_.stages[i].failed && tb >= tig && tb <= tbo;
+    if (!b.on[i]) continue;
+    b.motor_on = true;                               // LOMO = 1
+    b.plume_drag = vehicle_.stages[i].plume_drag;    // CDRAG = TCCD(I): the last one wins
+  }
+  return b;
+}
+
+void SixDof::evaluate_impl(double t, ConstVec y, const Branch& branch, FlightPoint& fp, Vec ydot,
+                           const LegacyPass* legacy, bool rhs_only) const {
   const StateLayout& S = layout_;
   const Formulation form = vehicle_.sim.formulation;
   const bool nonrolling = form == Formulation::Nonrolling;
@@ -120,13 +156,15 @@ void SixDof::evaluate(double t, ConstVec y, const Branch& branch, FlightPoint& f
     L_FI = dcm_BI(e_F);
   }
   const double sigma = S.has_roll ? y[S.roll] : 0.0;
-  const Mat3 L_BF = nonrolling ? roll_BBp(sigma) : Mat3::Identity();
+  // Legacy (statement 402): the listing evaluates every force in F_B' itself (A from PHI of F_B').
+  const bool rolled = nonrolling && legacy == nullptr;  // else F_F = F_B: L_BF = 1, products skipped
+  const Mat3 L_BF = rolled ? roll_BBp(sigma) : Mat3::Identity();
 
   // --- body-frame quantities (the real, rolling body) ---
-  fp.L_BI = L_BF * L_FI;
-  fp.euler = euler_from_dcm(fp.L_BI);
-  fp.v_B = L_BF * v_F;
-  fp.w_B = L_BF * w_F;  // non-rolling: ω_body = (p, q', r') in F_B' components, rotated to F_B
+  fp.L_BI = rolled ? Mat3(L_BF * L_FI) : L_FI;
+  if (!rhs_only) fp.euler = euler_from_dcm(fp.L_BI);  // output only: not needed by rhs()
+  fp.v_B = rolled ? Vec3(L_BF * v_F) : v_F;
+  fp.w_B = rolled ? Vec3(L_BF * w_F) : w_F;  // non-rolling: ω_body = (p, q', r') in F_B' components, rotated to F_B
   fp.v_I = L_FI.transpose() * v_F;                                           // (2.3,18)–(2.3,19)
   fp.altitude_m = vehicle_.launch.altitude_m - fp.r_I.z();
   fp.height_m = -fp.r_I.z();
@@ -142,10 +180,17 @@ void SixDof::evaluate(double t, ConstVec y, const Branch& branch, FlightPoint& f
   const std::size_t ns = S.n_stages;
   std::array<double, kMaxStages> mp{};
   for (std::size_t i = 0; i < ns; ++i) mp[i] = std::max(0.0, y[S.m_prop + i]);
-  for (std::size_t i = 0; i < ns; ++i) fp.flow_kgps[i] = propulsion_->stage_at(i, tb, t).flow_kgps;
-  mass_->evaluate(std::span<const double>(mp.data(), ns), std::span<const double>(fp.flow_kgps.data(), ns),
-                  fp.mass);
-  propulsion_->evaluate(tb, t, fp.mass.cg_R, fp.thrust, std::span<double>(fp.flow_kgps.data(), ns));
+  if (legacy != nullptr) {
+    // GOTO (390,300,390,300), KUTTA: the block's values of the last block pass are reused.
+    fp.flow_kgps = legacy->block->flow_kgps;
+    fp.mass = legacy->block->mass;
+    fp.thrust = legacy->block->thrust;
+  } else {
+    propulsion_->flows(tb, t, std::span<double>(fp.flow_kgps.data(), ns));
+    mass_->evaluate(std::span<const double>(mp.data(), ns), std::span<const double>(fp.flow_kgps.data(), ns),
+                    fp.mass);
+    propulsion_->evaluate(tb, t, fp.mass.cg_R, fp.thrust, std::span<double>(fp.flow_kgps.data(), ns));
+  }
 
   // --- aerodynamics (2.4) ---
   AeroInput ai;
@@ -157,6 +202,14 @@ void SixDof::evaluate(double t, ConstVec y, const Branch& branch, FlightPoint& f
   ai.plume_drag = fp.thrust.plume_drag;
   ai.plume_normal = fp.thrust.plume_normal;
   ai.plume_cp = fp.thrust.plume_cp;
+  if (legacy != nullptr) {
+    // CDRAG = 1.0 on every pass (seed ~1399), = TCCD only inside the block; TCCL, TCCP unused.
+    ai.plume_drag = legacy->block_pass ? legacy->block->plume_drag : 1.0;
+    ai.plume_normal = 1.0;
+    ai.plume_cp = 1.0;
+    // 913: IPASS = 0 on the very first pass → α = β = 0 (ALFIN keeps its static 0); 912: ATAN.
+    ai.angles = legacy->first_pass ? AngleRule::Zero : AngleRule::ListingAtan;
+  }
   aero_.evaluate(ai, fp.aero);
 
   const double m = fp.mass.mass_kg;
@@ -166,8 +219,8 @@ void SixDof::evaluate(double t, ConstVec y, const Branch& branch, FlightPoint& f
 
   // --- equations of motion in F_F ---
   const Mat3 L_FB = L_BF.transpose();
-  const Vec3 F_F = L_FB * fp.force_B;
-  const Vec3 M_F = L_FB * fp.moment_B;
+  const Vec3 F_F = rolled ? Vec3(L_FB * fp.force_B) : fp.force_B;
+  const Vec3 M_F = rolled ? Vec3(L_FB * fp.moment_B) : fp.moment_B;
   Vec3 vdot = Vec3::Zero(), wdot = Vec3::Zero();
   const Mat3& I = fp.mass.inertia_B;
   const Mat3& Id = fp.mass.inertia_dot_B;
@@ -196,8 +249,10 @@ void SixDof::evaluate(double t, ConstVec y, const Branch& branch, FlightPoint& f
       const double Ixx = I(0, 0), Iyy = 0.5 * (I(1, 1) + I(2, 2));
       const double Ixxd = Id(0, 0), Iyyd = 0.5 * (Id(1, 1) + Id(2, 2));
       wdot.x() = (M_F.x() - Ixxd * p) / Ixx;                                 // (2.3,29a)
-      wdot.y() = (M_F.y() - Iyyd * q - Ixx * p * r) / Iyy;                   // (2.3,29b) + gyroscopic
-      wdot.z() = (M_F.z() - Iyyd * r + Ixx * p * q) / Iyy;                   // (2.3,29c) + gyroscopic
+      // Legacy: statement 402, QD = (TM − Q·XIDY)/XIY, RD = (TN − R·XIDY)/XIY: (2.3,29b–c) as printed.
+      const double gyro = legacy == nullptr ? Ixx * p : 0.0;
+      wdot.y() = (M_F.y() - Iyyd * q - gyro * r) / Iyy;                      // (2.3,29b) + gyroscopic
+      wdot.z() = (M_F.z() - Iyyd * r + gyro * q) / Iyy;                      // (2.3,29c) + gyroscopic
       break;
     }
   }

@@ -14,6 +14,7 @@
 #include "balsim/error.hpp"
 #include "balsim/integrators/ode_system.hpp"
 #include "balsim/integrators/settings.hpp"
+#include "fast_nvector.hpp"
 #include "sundials_handles.hpp"
 
 namespace balsim::detail {
@@ -62,7 +63,7 @@ static int cvode_roots(sunrealtype t, N_Vector y, sunrealtype* gout, void* user)
   try {
     const ConstVec ys(N_VGetArrayPointer(y), cb->n);
     const auto& ev = *cb->events;
-    for (std::size_t i = 0; i < ev.size(); ++i) gout[i] = ev[i].g(t, ys, cb->branch.mode);
+    for (std::size_t i = 0; i < ev.size(); ++i) gout[i] = ev[i].g(t, ys, cb->branch);
     return 0;
   } catch (...) {
     if (!cb->error) cb->error = std::current_exception();
@@ -102,6 +103,8 @@ class Session {
     check(SUNContext_Create(nullptr, &raw_ctx), "SUNContext_Create", t0);
     ctx_.reset(raw_ctx);
     y_.reset(require(N_VNew_Serial(n_, ctx_.get()), "N_VNew_Serial", t0));
+    // Before CVodeInit: every vector CVODE and the nonlinear solver clone from y inherit it.
+    if (!s.stock_vector_kernels) use_fast_serial_kernels(y_.get());
     std::copy(y0.begin(), y0.end(), N_VGetArrayPointer(y_.get()));
     const bool bdf = s.method == CvodeSettings::Method::Bdf;
     mem_.reset(require(CVodeCreate(bdf ? CV_BDF : CV_ADAMS, ctx_.get()), "CVodeCreate", t0));

@@ -34,7 +34,7 @@ void Rk4Driver::partial(double tau, Vec out) {
 
 void Rk4Driver::eval_g(double t, ConstVec y, std::vector<double>& g) {
   const auto& ev = p_.state_events;
-  for (std::size_t i = 0; i < ev.size(); ++i) g[i] = ev[i].g(t, y, branch_.mode);
+  for (std::size_t i = 0; i < ev.size(); ++i) g[i] = ev[i].g(t, y, branch_);
   res_.stats.root_evals += static_cast<long>(ev.size());
 }
 
@@ -51,7 +51,7 @@ void Rk4Driver::locate(std::size_t i, double h, double g_lo, double g_hi) {
     double c = it < kIllinoisIterations ? b - fb * (b - a) / (fb - fa) : 0.5 * (a + b);
     if (!(c > a && c < b)) c = 0.5 * (a + b);
     partial(c, y_part_);
-    const double fc = ev.g(t_ + c, y_part_, branch_.mode);
+    const double fc = ev.g(t_ + c, y_part_, branch_);
     ++res_.stats.root_evals;
     if (crossed(fc)) {
       b = c;

@@ -78,7 +78,9 @@ nlohmann::json summary_json(const Vehicle& v, const FlightResult& r) {
   j["max_mach_time_s"] = s.max_mach_time_s;
   j["max_qbar_pa"] = s.max_qbar_pa;
   j["max_qbar_time_s"] = s.max_qbar_time_s;
-  j["maxima_note"] = "max_mach and max_qbar are maxima over the written rows (samples and events)";
+  j["maxima_note"] =
+      "max_mach and max_qbar: the largest of the located local maxima (events max_mach, max_qbar) and the "
+      "rows at discontinuities (e.g. burnout)";
   j["liftoff_time_s"] = opt(s.liftoff_time_s);
   j["rail_exit_time_s"] = opt(s.rail_exit_time_s);
   j["rail_exit_speed_mps"] = opt(s.rail_exit_speed_mps);

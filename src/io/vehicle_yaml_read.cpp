@@ -127,11 +127,12 @@ void read_mach_table(MapReader& aero, AeroSpec& a) {
 void read_aero(MapReader& top, AeroSpec& a) {
   auto m = top.map("aerodynamics", {"reference_diameter_m", "reference_area_m2", "mach_table",
                                     "fxcd", "fxcn", "dxcp_m", "clp", "cmq", "cnr", "cl_delta",
-                                    "fin_cant_deg", "pseudo_fin"}, true);
+                                    "fin_cant_deg", "pseudo_fin", "drag_axis"}, true);
   a.ref_diameter_m = m->number("reference_diameter_m", std::nullopt, "a reference diameter [m]");
   a.ref_area_m2 = m->number("reference_area_m2", std::numbers::pi / 4 * a.ref_diameter_m * a.ref_diameter_m,
                             "a reference area [m^2]");
   read_mach_table(*m, a);
+  a.drag_axis = static_cast<DragAxis>(m->choice("drag_axis", {"body", "airspeed"}, 0));
   a.fxcd = m->number("fxcd", 1.0, "a factor on C_D");
   a.fxcn = m->number("fxcn", 1.0, "a factor on C_N_alpha");
   a.dxcp_m = m->number("dxcp_m", 0.0, "a shift of the centre of pressure [m]");
@@ -175,7 +176,7 @@ std::vector<CaseSpec> read_cases(MapReader& top) {
   std::vector<CaseSpec> out;
   if (!top.has("cases")) return out;
   const YAML::Node n = top.value("cases");
-  if (!n.IsSequence()) top.fail("cases", "expected a list of {name: ..., <overrides>} (reserved)");
+  if (!n.IsSequence()) top.fail("cases", "expected a list of {name: ..., <overrides>}");
   for (std::size_t i = 0; i < n.size(); ++i) {
     const std::string p = "cases[" + std::to_string(i) + "]";
     MapReader c = MapReader::any_keys(top.ctx(), n[i], n[i].Mark(), p, p);
@@ -195,15 +196,22 @@ std::vector<CaseSpec> read_cases(MapReader& top) {
 
 }  // namespace
 
-VehicleFile parse_vehicle_file(const std::string& text, const std::string& source_name,
-                               const std::string& base_dir) {
-  YAML::Node root;
+YAML::Node load_yaml_document(const std::string& text, const std::string& source_name) {
   try {
-    root = YAML::Load(text);
+    return YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw InputError(source_name, e.mark.line + 1, e.mark.column + 1, "",
                      "YAML syntax error: " + e.msg);
   }
+}
+
+VehicleFile parse_vehicle_file(const std::string& text, const std::string& source_name,
+                               const std::string& base_dir) {
+  return parse_vehicle_document(load_yaml_document(text, source_name), source_name, base_dir);
+}
+
+VehicleFile parse_vehicle_document(const YAML::Node& root, const std::string& source_name,
+                                   const std::string& base_dir) {
   YamlContext ctx(source_name);
   if (!root.IsMap())
     ctx.fail(root.IsNull() ? YAML::Mark() : root.Mark(), "",

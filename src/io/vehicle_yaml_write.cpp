@@ -145,6 +145,7 @@ void write_vehicle_yaml(const Vehicle& v, std::ostream& out, const std::string& 
   w.line(4, "columns", beta ? "[mach, cd, cn_alpha, cn_beta, xcp_m]" : "[mach, cd, cn_alpha, xcp_m]");
   if (beta) w.rows(4, "rows", {&a.mach, &a.cd, &a.cn_alpha, &a.cn_beta, &a.xcp_m});
   else w.rows(4, "rows", {&a.mach, &a.cd, &a.cn_alpha, &a.xcp_m});
+  w.line(2, "drag_axis", a.drag_axis == DragAxis::Airspeed ? "airspeed" : "body");
   w.num(2, "fxcd", a.fxcd);
   w.num(2, "fxcn", a.fxcn);
   w.num(2, "dxcp_m", a.dxcp_m);

@@ -24,8 +24,18 @@ void Aerodynamics::evaluate(const AeroInput& in, AeroOutput& out) const noexcept
   out.V = V;
   out.mach = V / in.sound_speed;
   out.qbar = 0.5 * in.density * V * V;                                       // (2.4,2)
-  out.alpha = std::atan2(w, u);                                              // (2.4,6a)
-  out.beta = std::atan2(v, Vxz);                                             // (2.4,6b)
+  // ATAN(a/b) of the listing; b = 0 → atan2(a, 0) (±90°, or 0 for 0/0) instead of a NaN.
+  const auto listing_atan = [](double a, double b) { return b != 0.0 ? std::atan(a / b) : std::atan2(a, 0.0); };
+  const auto angle = [&](double a, double b) {
+    switch (in.angles) {
+      case AngleRule::ListingAtan: return listing_atan(a, b);  // statement 912
+      case AngleRule::Zero: return 0.0;                        // statement 913
+      case AngleRule::Atan2: break;
+    }
+    return std::atan2(a, b);
+  };
+  out.alpha = angle(w, u);                                                   // (2.4,6a)
+  out.beta = angle(v, Vxz);                                                  // (2.4,6b)
 
   const auto& s = spec_;
   const std::size_t n = s.mach.size();
@@ -53,14 +63,17 @@ void Aerodynamics::evaluate(const AeroInput& in, AeroOutput& out) const noexcept
   out.drag_N = -X;
 
   // Nominal force acts at the centre of pressure on the axis; moment about the actual cg.
-  const Vec3 F_nom(X, Ynom, Znom);
+  // DragAxis::Airspeed (balsim addition): the C_D force opposite the airspeed instead of along −x_B.
+  const Vec3 F_drag = s.drag_axis == DragAxis::Airspeed && V > 0.0 ? Vec3(in.airspeed_B * (X / V))
+                                                                   : Vec3(X, 0.0, 0.0);
+  const Vec3 F_nom = F_drag + Vec3(0.0, Ynom, Znom);
   const Vec3 r_cp = R_to_B(Vec3(xcp, 0.0, 0.0) - in.cg_R);
   Vec3 M = r_cp.cross(F_nom);                                                // (2.4,13) arm terms
   Vec3 F = F_nom;
 
   if (s.pf_cl_alpha != 0.0) {
     const double w_fin = w * cos_pf_ + v * sin_pf_;                          // (2.4,11)
-    const double a_fin = std::atan2(w_fin, u);                               // (2.4,12)
+    const double a_fin = angle(w_fin, u);                                    // (2.4,12)
     const Vec3 dF(0.0, qS * (cy_alpha_fin_ * a_fin + cy0_fin_), qS * (cz_alpha_fin_ * a_fin + cz0_fin_));
     const Vec3 r_fin = R_to_B(Vec3(s.pf_x_m, 0.0, 0.0) - in.cg_R);
     M += r_fin.cross(dF);

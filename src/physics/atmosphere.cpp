@@ -38,6 +38,7 @@ struct Layer {
   double L_Kpm;    // lapse rate L_b [K/m']
   double T_K;      // base (molecular-scale) temperature T_b [K]
   double p_Pa;     // base pressure p_b [Pa]
+  double expo;     // g0'·M0/(R*·L_b) (L_b ≠ 0): the same quotient as computed per call before
 };
 
 constexpr int kLayers = 7;
@@ -55,18 +56,23 @@ double layer_pressure(const Layer& b, double H_m) {
   const double dH = H_m - b.H_m;
   if (b.L_Kpm == 0.0) return b.p_Pa * std::exp(-kGMR * dH / b.T_K);
   const double T = b.T_K + b.L_Kpm * dH;
-  return b.p_Pa * std::pow(b.T_K / T, kGMR / b.L_Kpm);
+  return b.p_Pa * std::pow(b.T_K / T, b.expo);
+}
+
+/// The layer constants of base H_m with lapse rate L and base values T, p.
+Layer make_layer(double H_m, double L, double T, double p) {
+  return Layer{H_m, L, T, p, L == 0.0 ? 0.0 : kGMR / L};
 }
 
 /// The layer table: base temperatures and pressures derived layer by layer from
 /// T0, p0 and the lapse rates (continuity of T and p at every base).
 std::array<Layer, kLayers> make_layers() {
   std::array<Layer, kLayers> t{};
-  t[0] = Layer{kBaseH_m[0], kLapse_Kpm[0], us1976::kT0_K, us1976::kP0_Pa};
+  t[0] = make_layer(kBaseH_m[0], kLapse_Kpm[0], us1976::kT0_K, us1976::kP0_Pa);
   for (int i = 1; i < kLayers; ++i) {
     const Layer& b = t[i - 1];
     const double H = kBaseH_m[i];
-    t[i] = Layer{H, kLapse_Kpm[i], b.T_K + b.L_Kpm * (H - b.H_m), layer_pressure(b, H)};
+    t[i] = make_layer(H, kLapse_Kpm[i], b.T_K + b.L_Kpm * (H - b.H_m), layer_pressure(b, H));
   }
   return t;
 }

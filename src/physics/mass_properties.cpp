@@ -77,30 +77,47 @@ void MassModel::evaluate(std::span<const double> propellant_per_stage_kg,
   double m = fixed_mass_, m_dot = 0.0;
   Eigen::Vector3d S = fixed_S_, S_dot = Eigen::Vector3d::Zero();
   Eigen::Matrix3d J = fixed_J_, J_dot = Eigen::Matrix3d::Zero();
+  // Stages with no propellant left (P = 0) or no flow (F = 0: not burning) add exact zeros,
+  // which leave every sum unchanged (none of them ever holds −0: they start at +0 or at the
+  // fixed-mass sums, built the same way), so their terms are skipped: bit-identical, and most
+  // of the work of a multistage vehicle before ignition and after burnout.
+  bool flowing = false;
   for (std::size_t i = 0; i < stages_.size(); ++i) {
     const double P = propellant_per_stage_kg[i];
     const double F = flow_per_stage_kgps[i];  // d P / dt = −F
-    m += P;                                   // (2.5,1)
-    S += P * stages_[i].s;                    // numerators of (2.5,3)
-    J += P * stages_[i].j;
-    m_dot -= F;                               // (2.5,5)
-    S_dot -= F * stages_[i].s;
-    J_dot -= F * stages_[i].j;
+    if (P != 0.0) {
+      m += P;                                 // (2.5,1)
+      S += P * stages_[i].s;                  // numerators of (2.5,3)
+      J += P * stages_[i].j;
+    }
+    if (F != 0.0) {
+      flowing = true;
+      m_dot -= F;                             // (2.5,5)
+      S_dot -= F * stages_[i].s;
+      J_dot -= F * stages_[i].j;
+    }
   }
   if (!(m > 0.0)) throw std::domain_error("MassModel::evaluate: total mass is not positive");
 
   const Eigen::Vector3d c = S / m;                    // (2.5,3)
-  const Eigen::Vector3d c_dot = (S_dot - m_dot * c) / m;  // (2.5,7)
   const Eigen::Matrix3d Id = Eigen::Matrix3d::Identity();
   const Eigen::Matrix3d Q = S.squaredNorm() * Id - S * S.transpose();  // m²(|c|²1 − ccᵀ)
+  out.mass_kg = m;
+  out.cg_R = r_to_b(c);  // L_RB is its own inverse
+  out.inertia_B = J - Q / m;                                  // (2.5,2a–f), parallel axis
+  if (!flowing) {
+    // Nothing burns: m_dot, S_dot, J_dot are +0, and the formulas below give exactly +0 in
+    // every rate (each is +0 − (±0) or +0 + (±0)); set them directly.
+    out.mass_dot_kgps = 0.0;
+    out.cg_dot_R = r_to_b(Eigen::Vector3d::Zero());
+    out.inertia_dot_B.setZero();
+    return;
+  }
+  const Eigen::Vector3d c_dot = (S_dot - m_dot * c) / m;  // (2.5,7)
   const Eigen::Matrix3d Q_dot =
       2.0 * S.dot(S_dot) * Id - S_dot * S.transpose() - S * S_dot.transpose();
-
-  out.mass_kg = m;
   out.mass_dot_kgps = m_dot;
-  out.cg_R = r_to_b(c);  // L_RB is its own inverse
   out.cg_dot_R = r_to_b(c_dot);
-  out.inertia_B = J - Q / m;                                  // (2.5,2a–f), parallel axis
   out.inertia_dot_B = J_dot - Q_dot / m + (m_dot / (m * m)) * Q;  // (2.5,6) generalised
 }
 

@@ -160,6 +160,17 @@ StageState Propulsion::stage_at(std::size_t i, double t_branch, double t) const 
   return out;
 }
 
+void Propulsion::flows(double t_branch, double t, std::span<double> out) const {
+  if (out.size() < stages_.size()) throw std::invalid_argument("Propulsion::flows: out shorter than stage count");
+  for (std::size_t i = 0; i < stages_.size(); ++i) {
+    const StageData& s = stages_[i];
+    double T_table = 0.0;
+    bool flowing = false;
+    const bool on = table_thrust(s, t_branch, t, T_table, flowing);
+    out[i] = on && flowing ? s.n_motors * T_table / (s.isp_g0 * s.cthrt) : 0.0;  // as stage_at
+  }
+}
+
 void Propulsion::evaluate(double t_branch, double t, const Eigen::Vector3d& cg_R,
                           ThrustOutput& out, std::span<double> flow_per_stage) const {
   if (!flow_per_stage.empty() && flow_per_stage.size() < stages_.size())

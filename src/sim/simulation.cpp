@@ -6,6 +6,7 @@
 
 #include "balsim/error.hpp"
 #include "balsim/integrators/cvode_integrator.hpp"
+#include "balsim/integrators/legacy_loop.hpp"
 #include "balsim/integrators/rk4_integrator.hpp"
 
 namespace balsim {
@@ -14,6 +15,34 @@ namespace {
 constexpr double kDeg = 180.0 / std::numbers::pi;
 
 double speed(const FlightPoint& fp) { return fp.v_I.norm(); }
+
+/// Time derivatives of q̄ and Mach along the trajectory, for locating their maxima by root
+/// finding: q̄' = ½ ρ_h ḣ V² + ρ V V̇, M' = V̇/a − V a_h ḣ / a², V̇ = V_air·(a_I − W_h ḣ)/V.
+/// The altitude gradients ρ_h, a_h, W_h are central differences over ±0.5 m (exact for the
+/// piecewise-linear wind away from its breakpoints; relative error ~1e-9 for the atmosphere).
+struct MaxRates {
+  double qbar_dot = 0.0, mach_dot = 0.0;
+};
+
+MaxRates max_rates(const SixDof& sys, const FlightPoint& fp) {
+  MaxRates r;
+  const Vec3 air_I = fp.v_I - fp.wind_I;
+  const double V = air_I.norm();
+  if (V == 0.0) return r;
+  const Atmosphere& atm = sys.atmosphere();
+  constexpr double dh = 0.5;
+  const double h = std::clamp(fp.altitude_m, atm.min_altitude_m() + dh, atm.max_altitude_m() - dh);
+  const AtmosphereState up = atm.at(h + dh), dn = atm.at(h - dh);
+  const double rho_h = (up.density_kgpm3 - dn.density_kgpm3) / (2 * dh);
+  const double a_h = (up.sound_speed_mps - dn.sound_speed_mps) / (2 * dh);
+  const Vec3 W_h = (sys.wind().at_I(h + dh) - sys.wind().at_I(h - dh)) / (2 * dh);
+  const double hdot = -fp.v_I.z();
+  const double Vdot = air_I.dot(fp.accel_I - W_h * hdot) / V;
+  const double rho = fp.atm.density_kgpm3, a = fp.atm.sound_speed_mps;
+  r.qbar_dot = 0.5 * rho_h * hdot * V * V + rho * V * Vdot;
+  r.mach_dot = Vdot / a - V * a_h * hdot / (a * a);
+  return r;
+}
 
 }  // namespace
 
@@ -104,11 +133,9 @@ Problem make_problem(const SixDof& sys, double sample_dt) {
   // liftoff: on the rail, the free axial acceleration rises through zero (2.7,1b).
   p.state_events.push_back(
       {"liftoff", Direction::Rising,
-       [sp](double t, ConstVec y, int mode) {
-         if (static_cast<LaunchMode>(mode) != LaunchMode::Held) return 1.0;
+       [sp](double t, ConstVec y, const Branch& b) {
+         if (static_cast<LaunchMode>(b.mode) != LaunchMode::Held) return 1.0;
          FlightPoint fp;
-         Branch b;
-         b.mode = mode;
          sp->evaluate(t, y, b, fp);
          return fp.udot_free;
        },
@@ -116,26 +143,39 @@ Problem make_problem(const SixDof& sys, double sample_dt) {
   // rail_exit: s − s_G rises through zero (2.7,3).
   p.state_events.push_back(
       {"rail_exit", Direction::Rising,
-       [launch, S](double, ConstVec y, int mode) {
-         if (static_cast<LaunchMode>(mode) == LaunchMode::Free) return 1.0;
+       [launch, S](double, ConstVec y, const Branch& b) {
+         if (static_cast<LaunchMode>(b.mode) == LaunchMode::Free) return 1.0;
          const Vec3 r(y[S.r_I], y[S.r_I + 1], y[S.r_I + 2]);
          return rail_distance(launch, r) - launch.rail_length_m;
        },
        false, [](double, Vec, int& mode) { mode = static_cast<int>(LaunchMode::Free); }});
   // apogee: vertical ground speed ż_I (z down) rises through zero.
   p.state_events.push_back({"apogee", Direction::Rising,
-                            [sp](double t, ConstVec y, int mode) {
+                            [sp](double t, ConstVec y, const Branch& b) {
                               FlightPoint fp;
-                              Branch b;
-                              b.mode = mode;
-                              b.t = std::numeric_limits<double>::quiet_NaN();
                               sp->evaluate(t, y, b, fp);
                               return fp.v_I.z();
                             },
                             false, {}});
+  // max_qbar, max_mach: the time derivative falls through zero (a local maximum). Maxima at a
+  // discontinuity (e.g. at burnout) are rows of their own: the summary takes the largest of all.
+  p.state_events.push_back({"max_qbar", Direction::Falling,
+                            [sp](double t, ConstVec y, const Branch& b) {
+                              FlightPoint fp;
+                              sp->evaluate(t, y, b, fp);
+                              return max_rates(*sp, fp).qbar_dot;
+                            },
+                            false, {}});
+  p.state_events.push_back({"max_mach", Direction::Falling,
+                            [sp](double t, ConstVec y, const Branch& b) {
+                              FlightPoint fp;
+                              sp->evaluate(t, y, b, fp);
+                              return max_rates(*sp, fp).mach_dot;
+                            },
+                            false, {}});
   // termination: height above the launch point falls through ALTST (A1.2 item 7).
   p.state_events.push_back({"termination", Direction::Falling,
-                            [S, alt_stop](double, ConstVec y, int) { return -y[S.r_I + 2] - alt_stop; },
+                            [S, alt_stop](double, ConstVec y, const Branch&) { return -y[S.r_I + 2] - alt_stop; },
                             true, {}});
   return p;
 }
@@ -162,6 +202,8 @@ FlightResult simulate(const SixDof& sys, const RunOptions& opt) {
     sys.evaluate(r.t, r.y, b, fp);
     trajectory_row(fp, v, row);
     res.rows.push_back(row);
+    res.row_state.emplace_back(r.y.begin(), r.y.end());
+    res.row_mode.push_back(r.mode);
     res.row_event.push_back(r.kind == RecordKind::Event && r.event_name ? *r.event_name
                             : r.kind == RecordKind::Initial                ? "start"
                             : r.kind == RecordKind::Final                  ? "end"
@@ -227,8 +269,34 @@ FlightResult simulate(const SixDof& sys, const RunOptions& opt) {
       }
       break;
     }
-    case IntegratorKind::Legacy:
-      throw InputError("integrator", "the legacy loop is not available in this build");
+    case IntegratorKind::Legacy: {
+      LegacySettings ls = opt.legacy;
+      if (ls.output_dt <= 0.0) ls.output_dt = p.sample_dt;
+      LegacyTotals tot;
+      try {
+        res.integration = integrate_legacy(sys, ls, rec, &tot);
+        // The summary holds what OUTAB prints (docs/legacy.md), not balsim's located values.
+        sum.listing_values = true;
+        sum.range_m = tot.range_x_m;
+        sum.apogee_m = tot.apogee_m;
+        sum.apogee_time_s = tot.apogee_time_s;
+        sum.apogee_from_event = true;
+        sum.max_mach = tot.max_mach;
+        sum.max_mach_time_s = tot.max_mach_time_s;
+        sum.max_qbar_pa = tot.max_qbar_pa;
+        sum.max_qbar_time_s = tot.max_qbar_time_s;
+        if (tot.rows > 200)  // MAIN 251: IF(IOUT−199) 252,290,290 — the D(60,200) array
+          res.warnings.push_back("legacy: " + std::to_string(tot.rows) + " output rows; the 1983 program ends "
+                                 "the shot at row 200 (A1.2 item 8: t_max/DELPT + 1 <= 200)");
+      } catch (const OutOfModelRange& e) {
+        res.integration.status = Status::SolverFailure;
+        res.integration.message = std::string("legacy step failed: ") + e.what();
+        res.integration.t_final = last_t;
+        res.integration.y_final = last_y;
+        res.integration.mode_final = last_mode;
+      }
+      break;
+    }
   }
   res.y_final = res.integration.y_final;
   if (res.integration.status == Status::SolverFailure && !res.y_final.empty()) {

@@ -24,6 +24,7 @@
 #pragma once
 
 #include <array>
+#include <limits>
 #include <memory>
 
 #include "balsim/dynamics/state_layout.hpp"
@@ -69,6 +70,26 @@ struct FlightPoint {
   Vec3 accel_I = Vec3::Zero();      ///< cg acceleration in F_I [m/s²]
 };
 
+/// What the 1983 main loop computes only in its thrust/mass block (listing statements 300–331,
+/// seed ~1419–1684) and then reuses on the next pass: thrust forces and moments, propellant
+/// flow, mass, cg, inertia tensor and its rate. See docs/legacy.md and SixDof::block().
+struct FrozenBlock {
+  double t = 0.0;                ///< TIME of the block pass [s]
+  MassProperties mass;           ///< from the propellant of the block pass's state
+  ThrustOutput thrust;           ///< about mass.cg_R; plume factors unused (see plume_drag)
+  std::array<double, kMaxStages> flow_kgps{};  ///< WTSD, frozen until the next block pass
+  std::array<bool, kMaxStages> on{};           ///< stage "on": TIG ≤ TIME ≤ TIG + CTHRT·τ_last (304)
+  bool motor_on = false;         ///< LOMO: any stage on (picks DEL2 at the next full step)
+  double plume_drag = 1.0;       ///< CDRAG = TCCD of the last stage on in list order (304)
+};
+
+/// Per-pass switches of a legacy-loop evaluation (SixDof::evaluate with a LegacyPass).
+struct LegacyPass {
+  const FrozenBlock* block = nullptr;  ///< required: the values of the last block pass
+  bool first_pass = false;  ///< IPASS = 0: α = β = α_fin = 0 (statements 913–914)
+  bool block_pass = false;  ///< the block ran on this pass: CDRAG = TCCD, else 1 (seed ~1399)
+};
+
 class SixDof final : public OdeSystem {
  public:
   /// Validates `v` (throws InputError) and builds the models. The vehicle is copied.
@@ -81,6 +102,18 @@ class SixDof final : public OdeSystem {
   /// All derived quantities at (t, y) on `branch`; fills ydot when non-empty.
   void evaluate(double t, ConstVec y, const Branch& branch, FlightPoint& fp, Vec ydot = {}) const;
 
+  /// The legacy loop's evaluation (docs/legacy.md): mass properties, thrust and flows are
+  /// taken from `pass.block` instead of being computed at (t, y); α = ATAN(W/U) (statement
+  /// 912); CDRAG = TCCD only on block passes, TCCL and TCCP unused; the non-rolling
+  /// formulation uses the listing's equations (statement 402: forces in F_B', no gyroscopic
+  /// terms). `pass.block` must not be null (std::invalid_argument).
+  void evaluate(double t, ConstVec y, const Branch& branch, FlightPoint& fp, Vec ydot,
+                const LegacyPass& pass) const;
+
+  /// The thrust/mass block at (t, y): flows and thrust on branch `t_branch` (NaN → t) at t,
+  /// mass properties from y's propellant (statements 300–331).
+  FrozenBlock block(double t, ConstVec y, double t_branch = std::numeric_limits<double>::quiet_NaN()) const;
+
   /// Initial state vector and launch mode (Held / Sliding / Free) from the vehicle's launch spec.
   std::vector<double> initial_state() const;
   LaunchMode initial_mode() const;
@@ -90,8 +123,13 @@ class SixDof final : public OdeSystem {
   const Propulsion& propulsion() const noexcept { return *propulsion_; }
   const MassModel& mass_model() const noexcept { return *mass_; }
   const Atmosphere& atmosphere() const noexcept { return atmosphere_; }
+  const Wind& wind() const noexcept { return wind_; }
 
  private:
+  /// rhs_only: fp is discarded (rhs()), so output-only quantities (fp.euler) are skipped.
+  void evaluate_impl(double t, ConstVec y, const Branch& branch, FlightPoint& fp, Vec ydot,
+                     const LegacyPass* legacy, bool rhs_only = false) const;
+
   Vehicle vehicle_;
   StateLayout layout_;
   Atmosphere atmosphere_;

@@ -54,7 +54,8 @@ using EventHandler = std::function<void(double t, Vec y, int& mode)>;
 struct StateEvent {
   std::string name;
   Direction direction = Direction::Either;     ///< Rising: g goes from < 0 to ≥ 0
-  std::function<double(double t, ConstVec y, int mode)> g;
+  /// g(t, y; branch): evaluated on the same branch as the rhs (one-sided at discontinuities).
+  std::function<double(double t, ConstVec y, const Branch& branch)> g;
   bool terminal = false;                       ///< stop the integration when it fires
   EventHandler handler;                        ///< optional
 };

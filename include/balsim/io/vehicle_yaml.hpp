@@ -18,9 +18,9 @@
 
 namespace balsim {
 
-/// One entry of the top-level `cases:` list (RESERVED for multi-case runs, see the issue on
-/// multi-case runs): a name and a mapping of overrides, kept verbatim and not yet applied
-/// or checked beyond "a mapping with a name".
+/// One entry of the top-level `cases:` list (multi-case runs, docs/vehicle-format.md "cases"):
+/// a name and a mapping of overrides. load_vehicle_file() checks only "a mapping with a
+/// unique name"; parse_vehicle_case() applies and checks the overrides.
 struct CaseSpec {
   std::string name;
   std::string overrides_yaml;  ///< the entry without `name`, re-emitted as a YAML mapping
@@ -46,6 +46,16 @@ Vehicle parse_vehicle_yaml(const std::string& text, const std::string& source_na
 VehicleFile load_vehicle_file(const std::string& path);
 VehicleFile parse_vehicle_file(const std::string& text, const std::string& source_name,
                                const std::string& base_dir);
+
+/// The vehicle of case `index` (0-based) of the file's `cases:` list: the file with that
+/// case's overrides deep-merged over it (mappings merged key by key, everything else — lists,
+/// tables, scalars — replaced whole), then checked exactly like a whole file. Errors are
+/// InputErrors located in the file; one at a key the case gives has the key path
+/// `cases[i].<path>`, and every message names the case. Case names must also be usable as
+/// directory names (letters, digits, ' ', '_', '-', '.', '+', '='; not starting with '.',
+/// ' ' or '-'; at most 64 characters; not "cases.csv").
+Vehicle parse_vehicle_case(const std::string& text, const std::string& source_name,
+                           const std::string& base_dir, std::size_t index);
 
 /// Writes `v` in the documented format (every key explicit, thrust tables inline, numbers in
 /// shortest round-trip form), so that parse_vehicle_yaml(written) reproduces `v` field for

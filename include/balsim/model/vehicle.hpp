@@ -75,6 +75,12 @@ struct WindSpec {
   std::vector<double> alt_m, w1_mps, w2_mps, w3_mps;
 };
 
+/// Direction of the drag force C_D q S (balsim addition; BALSIM has only Body).
+enum class DragAxis {
+  Body,     ///< along −x_B: X = −C_D q S (2.4,1a), an axial force (finned rockets)
+  Airspeed  ///< opposite the airspeed: F = −C_D q S V_B/|V_B| (a sphere, a tumbling body)
+};
+
 /// Aerodynamics (§2.4, A1.2 items 8–12, 26–33). Coefficients per radian.
 struct AeroSpec {
   double ref_diameter_m = 0.0;  ///< b [m]
@@ -84,6 +90,7 @@ struct AeroSpec {
   std::vector<double> cn_alpha; ///< C_Nα(M), pitch-plane normal-force slope [1/rad]
   std::vector<double> cn_beta;  ///< C_Nβ(M), yaw-plane slope [1/rad]; empty → = cn_alpha
   std::vector<double> xcp_m;    ///< x_ac(M), centre of pressure, F_R x [m]
+  DragAxis drag_axis = DragAxis::Body;  ///< direction of the C_D force
   double fxcd = 1.0;            ///< factor on C_D (FXCD)
   double fxcn = 1.0;            ///< factor on C_Nα (FXCN)
   double dxcp_m = 0.0;          ///< shift of x_ac, + rearward (DXCP) [m]

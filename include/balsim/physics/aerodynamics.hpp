@@ -7,6 +7,7 @@
 //   α = atan2(w, u)          (2.4,6a)  — atan2, not atan: correct for u < 0 (tumbling, tail wind)
 //   β = atan2(v, √(u²+w²))   (2.4,6b)
 //   X = −C_D q S                                   (2.4,1a), C_D·FXCD·TCCD
+//     (drag_axis: airspeed — balsim addition — puts this force opposite V_B instead: −C_D q S V_B/V)
 //   Y_nom = −C_Nβ β q S,  Z_nom = −C_Nα α q S       (2.4,1b–c), C_yβ = −C_Nβ, C_zα = −C_Nα (listing)
 //   pseudo fin: ΔY = q S (C_yα,fin α_fin + C_y0,fin), ΔZ = q S (C_zα,fin α_fin + C_z0,fin)  (2.4,9–12)
 //   moments (2.4,13) as exact cross products r × F about the actual cg:
@@ -21,6 +22,11 @@
 
 namespace balsim {
 
+/// How α, β and α_fin are formed: atan2 (balsim), the listing's ATAN (statement 912: wrong
+/// branch when the airspeed's x-component is negative; u = 0 gives ±90°, or 0 when w = 0 too),
+/// or zero (the listing's very first pass, statement 913).
+enum class AngleRule { Atan2, ListingAtan, Zero };
+
 struct AeroInput {
   Vec3 airspeed_B = Vec3::Zero();  ///< V_B [m/s]
   Vec3 w_B = Vec3::Zero();         ///< (p, q, r) [rad/s]
@@ -28,6 +34,7 @@ struct AeroInput {
   double sound_speed = 340.0;      ///< a [m/s]
   Vec3 cg_R = Vec3::Zero();        ///< current cg, F_R [m]
   double plume_drag = 1.0, plume_normal = 1.0, plume_cp = 1.0;
+  AngleRule angles = AngleRule::Atan2;
 };
 
 struct AeroOutput {

@@ -79,6 +79,11 @@ class Propulsion {
   /// Thrust and flow of stage i (see "One-sided evaluation"). Throws std::out_of_range.
   StageState stage_at(std::size_t i, double t_branch, double t) const;
 
+  /// Propellant flow [kg/s] of every stage on the branch t_branch at t — exactly
+  /// stage_at(i, t_branch, t).flow_kgps — into out[0 … stage_count()−1] in one pass.
+  /// std::invalid_argument if `out` is shorter than stage_count(). No allocation.
+  void flows(double t_branch, double t, std::span<double> out) const;
+
   /// Total thrust force and moment about cg_R (F_R position of the cg [m]) in F_B.
   /// flow_per_stage: empty, or ≥ stage_count() entries that receive each stage's flow
   /// [kg/s] (std::invalid_argument if too short). No allocation.

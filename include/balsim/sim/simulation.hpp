@@ -27,6 +27,7 @@ struct RunOptions {
   CvodeSettings cvode;
   Rk4Settings rk4{0.0, 0.0, true};  ///< dt_burn/dt_coast ≤ 0 → the vehicle file's DEL2/DEL1
   double sample_dt = 0.0;   ///< 0 → the vehicle file's sample_dt_s
+  LegacySettings legacy;    ///< --integrator legacy; output_dt ≤ 0 → sample_dt
 };
 
 /// One column of the trajectory table.
@@ -70,11 +71,18 @@ struct FlightSummary {
   std::optional<double> liftoff_time_s;
   double initial_mass_kg = 0.0, final_mass_kg = 0.0, propellant_loaded_kg = 0.0;
   std::vector<StageSummary> stages;
+  /// Legacy loop: range_m (= final XI, XIO included), flight_time_s, apogee_m/_time_s (largest
+  /// ALT at full steps), max_mach, max_qbar_pa (full steps) are the listing's own (OUTAB) values.
+  bool listing_values = false;
 };
 
 struct FlightResult {
   std::vector<std::vector<double>> rows;  ///< trajectory table (trajectory_columns())
   std::vector<std::string> row_event;     ///< per row: the event's name, empty for samples
+  /// Per row: the state vector (SixDof::layout()) and the launch mode it was recorded with, so
+  /// that any derived quantity can be re-evaluated (io/tables.hpp: the OUTPU tables).
+  std::vector<std::vector<double>> row_state;
+  std::vector<int> row_mode;
   std::vector<EventRecord> events;
   FlightSummary summary;
   IntegrationResult integration;
