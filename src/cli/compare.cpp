@@ -62,7 +62,7 @@ int cmd_compare(const CompareArgs& a) {
   if (a.rtol) o.ref_rtol = *a.rtol;
   const LegacyComparison c = compare_legacy(sys, o);
 
-  const fs::path dir = a.output_dir.empty() ? fs::path("out") / v.name / "compare" : fs::path(a.output_dir);
+  const fs::path dir = a.output_dir.empty() ? fs::path("out") / fs::path(a.vehicle).stem() / "compare" : fs::path(a.output_dir);
   write_file_atomic(dir / "compare.json", comparison_json(c).dump(2) + "\n");
   write_file_atomic(dir / "compare.csv", comparison_csv(c));
   std::string note;
@@ -90,7 +90,7 @@ void register_compare(CLI::App& app, Commands& out) {
   cmd->add_option("--t-stop", a->t_stop, "TSTOP [s] (default from the vehicle file)")->check(CLI::PositiveNumber);
   cmd->add_option("--rtol", a->rtol, "relative tolerance of the CVODE reference (default 1e-12)")
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--output-dir", a->output_dir, "where to write (default out/<vehicle>/compare)");
+  cmd->add_option("--output-dir", a->output_dir, "where to write (default out/<file stem>/compare)");
   cmd->add_flag("--no-plot", a->no_plot, "do not write compare.png");
   cmd->add_flag("-q,--quiet", a->quiet, "print nothing on success");
   cmd->footer(

@@ -116,7 +116,7 @@ int cmd_converge(const ConvergeArgs& a) {
   if (!sweep) s.rtols.clear();
   if (s.dt_burn_s.empty() && s.rtols.empty()) throw InputError("--methods/--dt/--rtol", "nothing to run");
   validate(s);
-  const fs::path dir = a.output_dir.empty() ? fs::path("out") / v.name / "converge" : fs::path(a.output_dir);
+  const fs::path dir = a.output_dir.empty() ? fs::path("out") / fs::path(a.vehicle).stem() / "converge" : fs::path(a.output_dir);
   const std::string script =
       a.plot_script.empty() ? std::string(BALSIM_SOURCE_DIR) + "/scripts/plot_convergence.py" : a.plot_script;
 
@@ -187,7 +187,7 @@ void register_converge(CLI::App& app, Commands& out) {
   cmd->add_option("--t-stop", a->t_stop, "time limit [s] (TSTOP; default from the vehicle file)")
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--quick", a->quick, "a short study: 7 steps 0.1 … 1.5625e-3 s and rtol 1e-3 … 1e-9");
-  cmd->add_option("--output-dir", a->output_dir, "where to write (default out/<vehicle>/converge)");
+  cmd->add_option("--output-dir", a->output_dir, "where to write (default out/<file stem>/converge)");
   cmd->add_flag("--no-plots", a->no_plots, "do not run the plot script");
   cmd->add_option("--python", a->python, "Python interpreter for the plots (default /usr/bin/python3)");
   cmd->add_option("--plot-script", a->plot_script, "plot script (default <source>/scripts/plot_convergence.py)");

@@ -62,7 +62,7 @@ void add_run_options(CLI::App& cmd, RunArgs& a) {
       ->check(CLI::IsMember({"general", "axisymmetric", "nonrolling"}));
   cmd.add_option("--attitude", a.attitude, "quaternion (default) | euler")
       ->check(CLI::IsMember({"quaternion", "euler"}));
-  cmd.add_option("--output-dir", a.output_dir, "where to write the files (default out/<vehicle>)");
+  cmd.add_option("--output-dir", a.output_dir, "where to write the files (default out/<file stem>, e.g. out/robot9)");
   cmd.add_flag("-q,--quiet", a.quiet, "print nothing on success");
   cmd.add_option("--tables", a.tables,
                  "write tables 1..N (0-6) of the 1983 program's OUTPU to DIR/tables.txt, at the sample interval\n"
@@ -209,7 +209,7 @@ int cmd_run(const RunArgs& a) {
   out.units = !a.units.empty()  ? (a.units == "imperial" ? UnitSystem::Imperial : UnitSystem::Metric)
               : set.deck_ncout ? ncout_units(*set.deck_ncout)
                                : UnitSystem::Metric;
-  const fs::path root = a.output_dir.empty() ? fs::path("out") / set.cases.front().vehicle.name : fs::path(a.output_dir);
+  const fs::path root = a.output_dir.empty() ? fs::path("out") / fs::path(a.vehicle).stem() : fs::path(a.output_dir);
   std::vector<CaseOutcome> outcomes;
   int status = 0;
   for (const RunCase& c : set.cases) {
