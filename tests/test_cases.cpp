@@ -5,6 +5,8 @@
 #define BOOST_TEST_MODULE cases
 #include <boost/test/unit_test.hpp>
 
+#include "cli_helpers.hpp"
+
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -62,25 +64,11 @@ void expect_case_error(const std::string& text, std::size_t i, int line, std::in
   }
 }
 
-int run(const std::string& args, const std::string& log) {
-  const std::string cmd = "'" + kBin + "' " + args + " >'" + log + "' 2>&1";
-  const int st = std::system(cmd.c_str());
-  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-}
+int run(const std::string& args, const fs::path& log) { return balsim::testing::run_balsim(args, log); }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
+using balsim::testing::slurp;
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("balsim_cases_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path fresh_dir(const std::string& name) { return balsim::testing::fresh_dir("cases", name); }
 
 std::vector<std::string> split(const std::string& line, char sep) {
   std::vector<std::string> out;

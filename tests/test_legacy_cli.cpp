@@ -3,6 +3,8 @@
 #define BOOST_TEST_MODULE legacy_cli
 #include <boost/test/unit_test.hpp>
 
+#include "cli_helpers.hpp"
+
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -29,25 +31,11 @@ const std::string kBin = BALSIM_BINARY;
 const std::string kSrc = BALSIM_SOURCE_DIR;
 const std::string kFix = kSrc + "/tests/fixtures/";
 
-int run(const std::string& args, const fs::path& log) {
-  const std::string cmd = "'" + kBin + "' " + args + " >'" + log.string() + "' 2>&1";
-  const int st = std::system(cmd.c_str());
-  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-}
+int run(const std::string& args, const fs::path& log) { return balsim::testing::run_balsim(args, log); }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
+using balsim::testing::slurp;
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("balsim_legacy_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path fresh_dir(const std::string& name) { return balsim::testing::fresh_dir("legacy", name); }
 
 std::string q(const fs::path& p) {
   std::string s(1, '\'');  // (built up: GCC 12 warns falsely on "'" + string + "'")

@@ -5,6 +5,8 @@
 #define BOOST_TEST_MODULE tables
 #include <boost/test/unit_test.hpp>
 
+#include "cli_helpers.hpp"
+
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -95,18 +97,9 @@ std::pair<std::vector<std::string>, std::vector<std::string>> headers(const std:
   return {};
 }
 
-int run(const std::string& args, const std::string& log) {
-  const std::string cmd = "'" + kBin + "' " + args + " >'" + log + "' 2>&1";
-  const int st = std::system(cmd.c_str());
-  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-}
+int run(const std::string& args, const fs::path& log) { return balsim::testing::run_balsim(args, log); }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
+using balsim::testing::slurp;
 
 using Words = std::vector<std::string>;
 
