@@ -17,7 +17,8 @@
 //   split/cvode/<vehicle>[:<formulation>]/rtol:<r>[/stock_kernels]   integrate_cvode without a
 //       recorder; its reported time (thread CPU time, "manual_time") is the integration alone,
 //       the counters split it (measured in the same iteration):
-//       rhs_us (the flight's rhs calls replayed), g_us (its event-function calls replayed),
+//       rhs_us (the flight's rhs calls replayed), g_us (its calls of the batched event
+//       functions, Problem::g_all, replayed),
 //       cvode_us = total − rhs − g (CVODE + the driver), cvode_ns_per_step.
 // Counters (from one untimed flight before the timed loop; the runs are deterministic):
 //   steps, rhs, etf (error-test failures), ncf, nni (nonlinear iterations), gevals, restarts,
@@ -222,10 +223,9 @@ class RecordingSystem final : public OdeSystem {
   RhsLog& log_;
 };
 
-/// Every event-function call: (event index, t, branch, y).
+/// Every call of the batched event functions (Problem::g_all, what the integrators call): (t, branch, y).
 struct GLog {
   std::size_t n = 0;
-  std::vector<std::size_t> ev;
   std::vector<double> t, y;
   std::vector<Branch> b;
 };
@@ -242,17 +242,13 @@ Recorded record_cvode(const SixDof& sys, const CvodeSettings& s) {
   Problem p = make_problem(sys, 0.0);
   p.system = &rs;
   r.g.n = sys.size();
-  for (std::size_t i = 0; i < p.state_events.size(); ++i) {
-    auto orig = p.state_events[i].g;
-    GLog* log = &r.g;
-    p.state_events[i].g = [orig, log, i](double t, ConstVec y, const Branch& b) {
-      log->ev.push_back(i);
-      log->t.push_back(t);
-      log->b.push_back(b);
-      log->y.insert(log->y.end(), y.begin(), y.end());
-      return orig(t, y, b);
-    };
-  }
+  GLog* log = &r.g;
+  p.g_all = [orig = p.g_all, log](double t, ConstVec y, const Branch& b, Vec out) {
+    log->t.push_back(t);
+    log->b.push_back(b);
+    log->y.insert(log->y.end(), y.begin(), y.end());
+    orig(t, y, b, out);
+  };
   r.res = integrate_cvode(p, s, {});
   return r;
 }
@@ -377,16 +373,7 @@ void bm_part(benchmark::State& st, std::string veh, Part part) {
         benchmark::DoNotOptimize(flow);
         break;
       case Part::Aero: {
-        AeroInput ai;
-        ai.airspeed_B = fp.airspeed_B;
-        ai.w_B = fp.w_B;
-        ai.density = fp.atm.density_kgpm3;
-        ai.sound_speed = fp.atm.sound_speed_mps;
-        ai.cg_R = fp.mass.cg_R;
-        ai.plume_drag = fp.thrust.plume_drag;
-        ai.plume_normal = fp.thrust.plume_normal;
-        ai.plume_cp = fp.thrust.plume_cp;
-        aero.evaluate(ai, ao);
+        aero.evaluate(aero_input(fp), ao);
         benchmark::DoNotOptimize(ao);
         break;
       }
@@ -460,10 +447,12 @@ void bm_split(benchmark::State& st, Config c, double rtol, bool stock) {
       benchmark::ClobberMemory();
     }
     const double t2 = thread_cpu_s();
-    double gs = 0;
-    for (std::size_t k = 0; k < G.t.size(); ++k)
-      gs += p.state_events[G.ev[k]].g(G.t[k], ConstVec(&G.y[k * G.n], G.n), G.b[k]);
-    benchmark::DoNotOptimize(gs);
+    std::vector<double> g(p.state_events.size());
+    for (std::size_t k = 0; k < G.t.size(); ++k) {
+      p.g_all(G.t[k], ConstVec(&G.y[k * G.n], G.n), G.b[k], Vec(g));
+      benchmark::DoNotOptimize(g.data());
+      benchmark::ClobberMemory();
+    }
     const double t3 = thread_cpu_s();
     const double total = t1 - t0;
     st.SetIterationTime(total);

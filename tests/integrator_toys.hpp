@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 #include <vector>
+#include <utility>
 
 #include "balsim/integrators/ode_system.hpp"
 
@@ -159,6 +160,74 @@ inline balsim::Recorder capture(std::vector<Captured>& out) {
     out.push_back({r.kind, r.t, std::vector<double>(r.y.begin(), r.y.end()), r.mode,
                    r.event_name ? *r.event_name : std::string()});
   };
+}
+
+// ---- Problems shared by the CVODE and RK4 tests (the same scenario, each integrator's checks) ----
+
+/// A problem on `sys` from y0 at t = 0 to t_end, no events.
+inline balsim::Problem make(const balsim::OdeSystem& sys, std::vector<double> y0, double t_end) {
+  balsim::Problem p;
+  p.system = &sys;
+  p.y0 = std::move(y0);
+  p.t_end = t_end;
+  return p;
+}
+
+/// Thrown up at v0 from z = 0; at apogee (vz rising through 0) the handler switches `sys` to
+/// half gravity (mode 1); "impact" (z back to 0) is terminal. The fall from H = v0²/2g then takes
+/// sqrt(2H/(g/2)) = √2·v0/g: impact at (1 + √2)·v0/g.
+inline balsim::Problem apogee_switch(const Projectile& sys, double v0) {
+  balsim::Problem p = make(sys, {0.0, -v0}, 100.0);
+  p.state_events.push_back({"apogee", balsim::Direction::Rising,
+                            [](double, ConstVec y, const Branch&) { return y[1]; }, false,
+                            [](double, Vec, int& mode) { mode = 1; }});
+  p.state_events.push_back({"impact", balsim::Direction::Falling,
+                            [](double, ConstVec y, const Branch&) { return -y[0]; }, true, {}});
+  return p;
+}
+inline double apogee_switch_impact_time(double v0) { return (1.0 + std::sqrt(2.0)) * v0 / kG; }
+
+/// Dropped from h0 until t_end; each "bounce" (z falling through 0) reverses vz scaled by e and
+/// counts in the mode (set sys.half_gravity_mode = −1 so that gravity stays full).
+inline balsim::Problem bouncing_ball(const Projectile& sys, double h0, double e, double t_end) {
+  balsim::Problem p = make(sys, {-h0, 0.0}, t_end);
+  p.state_events.push_back({"bounce", balsim::Direction::Falling,
+                            [](double, ConstVec y, const Branch&) { return -y[0]; }, false,
+                            [e](double, Vec y, int& mode) { y[1] = -e * y[1]; ++mode; }});
+  return p;
+}
+/// The bounce times before t_end: t1 = sqrt(2h0/g), t_{k+1} = t_k + 2·e^k·v1/g, v1 = g·t1.
+inline std::vector<double> bounce_times(double h0, double e, double t_end) {
+  const double t1 = std::sqrt(2 * h0 / kG), v1 = kG * t1;
+  std::vector<double> t{t1};
+  for (int k = 1; t.back() + 2 * std::pow(e, k) * v1 / kG < t_end; ++k) t.push_back(t.back() + 2 * std::pow(e, k) * v1 / kG);
+  return t;
+}
+
+/// Decay on [0, 3] with "step" (g jumps from −1 to exactly 0 at t = 1 and stays 0; its handler
+/// counts into `handled`) and "never" (g ≡ 0: must never fire).
+inline balsim::Problem step_and_zero_events(const Decay& sys, int& handled) {
+  balsim::Problem p = make(sys, {1.0}, 3.0);
+  p.state_events.push_back({"step", balsim::Direction::Rising,
+                            [](double t, ConstVec, const Branch&) { return t < 1.0 ? -1.0 : 0.0; }, false,
+                            [&handled](double, Vec, int&) { ++handled; }});
+  p.state_events.push_back({"never", balsim::Direction::Either,
+                            [](double, ConstVec, const Branch&) { return 0.0; }, false, {}});
+  return p;
+}
+
+/// The launcher rocket to t = 20 with "ignition"/"burnout" time events, "apogee" (vz rising
+/// through 0: fires once) and "drop" (vz falling through 0: never fires — vz leaves 0
+/// downwards at ignition, but from 0, not from > 0).
+inline balsim::Problem launcher_events(const LauncherRocket& sys) {
+  balsim::Problem p = make(sys, {0.0, 0.0}, 20.0);
+  p.time_events.push_back({sys.t_ign, "ignition", false, {}});
+  p.time_events.push_back({sys.t_bo, "burnout", false, {}});
+  p.state_events.push_back({"apogee", balsim::Direction::Rising,
+                            [](double, ConstVec y, const Branch&) { return y[1]; }, false, {}});
+  p.state_events.push_back({"drop", balsim::Direction::Falling,
+                            [](double, ConstVec y, const Branch&) { return y[1]; }, false, {}});
+  return p;
 }
 
 inline long count_kind(const std::vector<Captured>& v, balsim::RecordKind k) {

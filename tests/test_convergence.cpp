@@ -8,7 +8,6 @@
 #define BOOST_TEST_MODULE convergence
 #include <boost/test/unit_test.hpp>
 
-#include <sys/wait.h>
 
 #include <algorithm>
 #include <cmath>
@@ -25,8 +24,11 @@
 #include "balsim/error.hpp"
 #include "balsim/sim/convergence.hpp"
 #include "closed_form_vehicles.hpp"
+#include "cli_helpers.hpp"
 
 using namespace balsim;
+using balsim::testing::run_balsim;
+using balsim::testing::slurp;
 using balsim::testing::kPi;
 namespace fs = std::filesystem;
 
@@ -101,19 +103,6 @@ std::vector<std::string> split(const std::string& line, char sep = ',') {
   while (std::getline(is, cell, sep)) out.push_back(cell);
   if (!line.empty() && line.back() == sep) out.push_back("");
   return out;
-}
-
-int run_cli(const std::string& args, const fs::path& log) {
-  const std::string cmd = std::string(BALSIM_BINARY) + " " + args + " > " + log.string() + " 2>&1";
-  const int rc = std::system(cmd.c_str());
-  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
 }
 
 }  // namespace
@@ -301,7 +290,7 @@ BOOST_AUTO_TEST_CASE(cli_quick_study_writes_files) {
   const fs::path dir = fs::path("converge_cli") / "ok";
   fs::remove_all(dir);
   const std::string vehicle = std::string(BALSIM_SOURCE_DIR) + "/vehicles/mk66.yaml";
-  const int rc = run_cli("converge " + vehicle + " --quick --output-dir " + dir.string(), "converge_cli_ok.log");
+  const int rc = run_balsim("converge " + vehicle + " --quick --output-dir " + dir.string(), "converge_cli_ok.log");
   BOOST_TEST_INFO(slurp("converge_cli_ok.log"));
   BOOST_REQUIRE_EQUAL(rc, 0);
   BOOST_TEST(fs::exists(dir / "convergence.csv"));
@@ -317,7 +306,7 @@ BOOST_AUTO_TEST_CASE(cli_quick_study_writes_files) {
   // A plot failure is not an error: exit 0, data written, plots_written false, a message on stderr.
   const fs::path dir2 = fs::path("converge_cli") / "noplot";
   fs::remove_all(dir2);
-  const int rc2 = run_cli("converge " + vehicle + " --dt 0.01,0.005 --rtol 1e-4 --methods rk4,cvode --python "
+  const int rc2 = run_balsim("converge " + vehicle + " --dt 0.01,0.005 --rtol 1e-4 --methods rk4,cvode --python "
                               "/nonexistent/python3 --output-dir " + dir2.string(),
                           "converge_cli_noplot.log");
   BOOST_REQUIRE_EQUAL(rc2, 0);
@@ -341,7 +330,7 @@ BOOST_AUTO_TEST_CASE(cli_bad_input_exits_2_and_writes_nothing) {
   for (std::size_t i = 0; i < bad.size(); ++i) {
     const fs::path dir = fs::path("converge_cli") / ("bad" + std::to_string(i));
     fs::remove_all(dir);
-    const int rc = run_cli(bad[i] + " --output-dir " + dir.string(), "converge_cli_bad.log");
+    const int rc = run_balsim(bad[i] + " --output-dir " + dir.string(), "converge_cli_bad.log");
     BOOST_TEST_CONTEXT(bad[i]) {
       BOOST_TEST(rc == 2);
       BOOST_TEST(!fs::exists(dir));

@@ -23,13 +23,7 @@ CvodeSettings tight(double rtol = 1e-10, double atol = 1e-12) {
   return s;
 }
 
-Problem make(const OdeSystem& sys, std::vector<double> y0, double t_end) {
-  Problem p;
-  p.system = &sys;
-  p.y0 = std::move(y0);
-  p.t_end = t_end;
-  return p;
-}
+using toys::make;
 
 }  // namespace
 
@@ -139,13 +133,7 @@ BOOST_AUTO_TEST_CASE(launcher_zero_g_does_not_fire_and_apogee_fires_once) {
   // fire once at the closed-form time; "drop" (vz falling through 0) must never fire:
   // vz leaves 0 downwards at ignition but from 0, not from > 0.
   toys::LauncherRocket sys;
-  Problem p = make(sys, {0.0, 0.0}, 20.0);
-  p.time_events.push_back({sys.t_ign, "ignition", false, {}});
-  p.time_events.push_back({sys.t_bo, "burnout", false, {}});
-  p.state_events.push_back({"apogee", Direction::Rising,
-                            [](double, ConstVec y, const Branch&) { return y[1]; }, false, {}});
-  p.state_events.push_back({"drop", Direction::Falling,
-                            [](double, ConstVec y, const Branch&) { return y[1]; }, false, {}});
+  const Problem p = toys::launcher_events(sys);
   const auto r = integrate_cvode(p, tight(1e-12, 1e-12), {});
   BOOST_REQUIRE_EQUAL(r.events.size(), 3u);
   BOOST_TEST(r.events[0].name == "ignition");
@@ -161,16 +149,11 @@ BOOST_AUTO_TEST_CASE(handler_changes_mode_at_apogee) {
   // takes sqrt(2H/(g/2)) = √2·v0/g, so impact is at (1 + √2)·v0/g.
   toys::Projectile sys;
   const double v0 = 40.0;
-  Problem p = make(sys, {0.0, -v0}, 100.0);
-  p.state_events.push_back({"apogee", Direction::Rising,
-                            [](double, ConstVec y, const Branch&) { return y[1]; }, false,
-                            [](double, Vec, int& mode) { mode = 1; }});
-  p.state_events.push_back({"impact", Direction::Falling,
-                            [](double, ConstVec y, const Branch&) { return -y[0]; }, true, {}});
+  const Problem p = toys::apogee_switch(sys, v0);
   std::vector<Captured> rec;
   const auto r = integrate_cvode(p, tight(1e-12, 1e-12), toys::capture(rec));
   BOOST_REQUIRE_EQUAL(r.events.size(), 2u);
-  const double t_exact = (1.0 + std::sqrt(2.0)) * v0 / kG;
+  const double t_exact = toys::apogee_switch_impact_time(v0);
   BOOST_TEST_MESSAGE("mode handler: impact dt " << r.events[1].t - t_exact);
   BOOST_TEST(std::abs(r.events[1].t - t_exact) < 1e-9);  // brief's event-time requirement
   BOOST_TEST(r.mode_final == 1);
@@ -186,15 +169,9 @@ BOOST_AUTO_TEST_CASE(bouncing_ball_handler_changes_state) {
   toys::Projectile sys;
   sys.half_gravity_mode = -1;  // the mode counts bounces here; gravity stays full
   const double h0 = 10.0, e = 0.5;
-  Problem p = make(sys, {-h0, 0.0}, 4.0);
-  p.state_events.push_back({"bounce", Direction::Falling,
-                            [](double, ConstVec y, const Branch&) { return -y[0]; }, false,
-                            [e](double, Vec y, int& mode) { y[1] = -e * y[1]; ++mode; }});
+  const Problem p = toys::bouncing_ball(sys, h0, e, 4.0);
   const auto r = integrate_cvode(p, tight(1e-12, 1e-12), {});
-  const double t1 = std::sqrt(2 * h0 / kG), v1 = kG * t1;
-  std::vector<double> t_exact{t1};
-  for (int k = 1; t_exact.back() + 2 * std::pow(e, k) * v1 / kG < 4.0; ++k)
-    t_exact.push_back(t_exact.back() + 2 * std::pow(e, k) * v1 / kG);
+  const std::vector<double> t_exact = toys::bounce_times(h0, e, 4.0);
   BOOST_REQUIRE_EQUAL(r.events.size(), t_exact.size());  // no bounce reported twice
   for (std::size_t k = 0; k < t_exact.size(); ++k) {
     BOOST_TEST_MESSAGE("bounce " << k << ": dt " << r.events[k].t - t_exact[k]);
@@ -210,14 +187,8 @@ BOOST_AUTO_TEST_CASE(event_with_g_stuck_at_zero_is_reported_once) {
   // exact zero at the end of the step that reaches it (it does not bisect a flat zero),
   // so the time is only bracketed here; continuous crossings are tested above.
   toys::Decay sys;
-  Problem p = make(sys, {1.0}, 3.0);
   int handled = 0;
-  p.state_events.push_back({"step", Direction::Rising,
-                            [](double t, ConstVec, const Branch&) { return t < 1.0 ? -1.0 : 0.0; }, false,
-                            [&handled](double, Vec, int&) { ++handled; }});
-  // and one that is identically 0: never fires
-  p.state_events.push_back({"never", Direction::Either,
-                            [](double, ConstVec, const Branch&) { return 0.0; }, false, {}});
+  Problem p = toys::step_and_zero_events(sys, handled);  // and "never", identically 0
   p.time_events.push_back({2.0, "", false, {}});  // a restart with both g at 0
   const auto r = integrate_cvode(p, tight(), {});
   BOOST_REQUIRE_EQUAL(r.events.size(), 1u);

@@ -12,23 +12,15 @@
 
 #include "balsim/error.hpp"
 #include "balsim/io/deck.hpp"
+#include "deck_fixtures.hpp"
 
 using namespace balsim;
 namespace tt = boost::test_tools;
 
 namespace {
 
-std::string fixture(const std::string& name) {
-  return std::string(BALSIM_SOURCE_DIR) + "/tests/fixtures/" + name;
-}
-
-std::vector<std::string> lines_of(const std::string& name) {
-  std::ifstream in(fixture(name));
-  std::vector<std::string> v;
-  for (std::string l; std::getline(in, l);) v.push_back(l);
-  BOOST_REQUIRE(!v.empty());
-  return v;
-}
+using balsim::testing::fixture;
+using balsim::testing::lines_of;
 
 std::string join(const std::vector<std::string>& v) {
   std::string s;

@@ -11,7 +11,6 @@
 #define BOOST_TEST_MODULE error_estimate
 #include <boost/test/unit_test.hpp>
 
-#include <sys/wait.h>
 
 #include <algorithm>
 #include <cmath>
@@ -30,8 +29,11 @@
 #include "balsim/io/output.hpp"
 #include "balsim/sim/error_estimate.hpp"
 #include "closed_form_vehicles.hpp"
+#include "cli_helpers.hpp"
 
 using namespace balsim;
+using balsim::testing::run_balsim;
+using balsim::testing::slurp;
 using balsim::testing::kPi;
 namespace fs = std::filesystem;
 
@@ -105,19 +107,6 @@ double roundoff(const std::string& key, const Exact& x) {
                        : key.find("time") != std::string::npos ? x.flight_time
                                                                : x.impact_speed;
   return 1e-13 * scale;
-}
-
-int run_cli(const std::string& args, const fs::path& log) {
-  const std::string cmd = std::string(BALSIM_BINARY) + " " + args + " > " + log.string() + " 2>&1";
-  const int rc = std::system(cmd.c_str());
-  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
 }
 
 }  // namespace
@@ -247,10 +236,10 @@ BOOST_AUTO_TEST_CASE(cli_run_error_estimate) {
   const std::string vehicle = std::string(BALSIM_SOURCE_DIR) + "/vehicles/mk66.yaml";
   const fs::path d1 = "error_estimate_cli/plain", d2 = "error_estimate_cli/est", d3 = "error_estimate_cli/rk4";
   for (const auto& d : {d1, d2, d3}) fs::remove_all(d);
-  BOOST_REQUIRE_EQUAL(run_cli("run " + vehicle + " -q --output-dir " + d1.string(), "ee1.log"), 0);
-  BOOST_REQUIRE_EQUAL(run_cli("run " + vehicle + " --error-estimate --output-dir " + d2.string(), "ee2.log"), 0);
+  BOOST_REQUIRE_EQUAL(run_balsim("run " + vehicle + " -q --output-dir " + d1.string(), "ee1.log"), 0);
+  BOOST_REQUIRE_EQUAL(run_balsim("run " + vehicle + " --error-estimate --output-dir " + d2.string(), "ee2.log"), 0);
   BOOST_REQUIRE_EQUAL(
-      run_cli("run " + vehicle + " --integrator rk4 --error-estimate -q --output-dir " + d3.string(), "ee3.log"), 0);
+      run_balsim("run " + vehicle + " --integrator rk4 --error-estimate -q --output-dir " + d3.string(), "ee3.log"), 0);
   const auto j1 = nlohmann::json::parse(slurp(d1 / "summary.json"));
   const auto j2 = nlohmann::json::parse(slurp(d2 / "summary.json"));
   const auto j3 = nlohmann::json::parse(slurp(d3 / "summary.json"));

@@ -135,7 +135,7 @@ BOOST_AUTO_TEST_CASE(parallel_axis_theorem_and_translation_invariance) {
   const MassModel mm(v);
   const auto mp = eval(mm, {}, {});
   // Parallel axis: I_O = I_cg + m(|c|²1 − c cᵀ), c = L_RB cg_R. 1e-13: terms up to ~10 kg·m².
-  const Eigen::Vector3d c = r_to_b(mp.cg_R);
+  const Eigen::Vector3d c = R_to_B(mp.cg_R);
   const Eigen::Matrix3d shifted =
       mp.inertia_B + mp.mass_kg * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
   BOOST_TEST((shifted - I_O).cwiseAbs().maxCoeff() < 1e-13);

@@ -27,13 +27,7 @@ Rk4Settings steps(double dt, bool align = true) {
   return s;
 }
 
-Problem make(const OdeSystem& sys, std::vector<double> y0, double t_end) {
-  Problem p;
-  p.system = &sys;
-  p.y0 = std::move(y0);
-  p.t_end = t_end;
-  return p;
-}
+using toys::make;
 
 /// RK4's stability polynomial: one step of y' = λy multiplies y by R(λh).
 double rk4_factor(double z) { return 1 + z + z * z / 2 + z * z * z / 6 + z * z * z * z / 24; }
@@ -149,16 +143,11 @@ BOOST_AUTO_TEST_CASE(order_drops_when_straddling_and_recovers_aligned) {
 BOOST_AUTO_TEST_CASE(handler_changes_mode_at_apogee) {
   toys::Projectile sys;  // half gravity in mode 1
   const double v0 = 40.0;
-  Problem p = make(sys, {0.0, -v0}, 100.0);
-  p.state_events.push_back({"apogee", Direction::Rising,
-                            [](double, ConstVec y, const Branch&) { return y[1]; }, false,
-                            [](double, Vec, int& mode) { mode = 1; }});
-  p.state_events.push_back({"impact", Direction::Falling,
-                            [](double, ConstVec y, const Branch&) { return -y[0]; }, true, {}});
+  const Problem p = toys::apogee_switch(sys, v0);
   std::vector<Captured> rec;
   const auto r = integrate_rk4(p, steps(0.03), toys::capture(rec));
   BOOST_REQUIRE_EQUAL(r.events.size(), 2u);
-  const double t_exact = (1.0 + std::sqrt(2.0)) * v0 / kG;  // see test_cvode.cpp
+  const double t_exact = toys::apogee_switch_impact_time(v0);
   BOOST_TEST_MESSAGE("mode handler: impact dt " << r.events[1].t - t_exact);
   BOOST_TEST(std::abs(r.events[1].t - t_exact) < 1e-9);  // exact pieces + 1e-12 location
   BOOST_TEST(r.mode_final == 1);
@@ -170,15 +159,9 @@ BOOST_AUTO_TEST_CASE(bouncing_ball_handler_changes_state) {
   toys::Projectile sys;
   sys.half_gravity_mode = -1;  // the mode counts bounces; gravity stays full
   const double h0 = 10.0, e = 0.5;
-  Problem p = make(sys, {-h0, 0.0}, 4.0);
-  p.state_events.push_back({"bounce", Direction::Falling,
-                            [](double, ConstVec y, const Branch&) { return -y[0]; }, false,
-                            [e](double, Vec y, int& mode) { y[1] = -e * y[1]; ++mode; }});
+  const Problem p = toys::bouncing_ball(sys, h0, e, 4.0);
   const auto r = integrate_rk4(p, steps(0.01), {});
-  const double t1 = std::sqrt(2 * h0 / kG), v1 = kG * t1;
-  std::vector<double> t_exact{t1};
-  for (int k = 1; t_exact.back() + 2 * std::pow(e, k) * v1 / kG < 4.0; ++k)
-    t_exact.push_back(t_exact.back() + 2 * std::pow(e, k) * v1 / kG);
+  const std::vector<double> t_exact = toys::bounce_times(h0, e, 4.0);
   BOOST_REQUIRE_EQUAL(r.events.size(), t_exact.size());  // no bounce reported twice
   for (std::size_t k = 0; k < t_exact.size(); ++k) {
     BOOST_TEST_MESSAGE("bounce " << k << ": dt " << r.events[k].t - t_exact[k]);
@@ -189,13 +172,8 @@ BOOST_AUTO_TEST_CASE(bouncing_ball_handler_changes_state) {
 
 BOOST_AUTO_TEST_CASE(step_function_g_located_once_and_zero_g_never_fires) {
   toys::Decay sys;
-  Problem p = make(sys, {1.0}, 3.0);
   int handled = 0;
-  p.state_events.push_back({"step", Direction::Rising,
-                            [](double t, ConstVec, const Branch&) { return t < 1.0 ? -1.0 : 0.0; }, false,
-                            [&handled](double, Vec, int&) { ++handled; }});
-  p.state_events.push_back({"never", Direction::Either,
-                            [](double, ConstVec, const Branch&) { return 0.0; }, false, {}});
+  const Problem p = toys::step_and_zero_events(sys, handled);
   const auto r = integrate_rk4(p, steps(0.03), {});
   BOOST_REQUIRE_EQUAL(r.events.size(), 1u);
   BOOST_TEST(handled == 1);
@@ -206,13 +184,7 @@ BOOST_AUTO_TEST_CASE(step_function_g_located_once_and_zero_g_never_fires) {
 
 BOOST_AUTO_TEST_CASE(launcher_zero_g_does_not_fire_and_apogee_fires_once) {
   toys::LauncherRocket sys;
-  Problem p = make(sys, {0.0, 0.0}, 20.0);
-  p.time_events.push_back({sys.t_ign, "ignition", false, {}});
-  p.time_events.push_back({sys.t_bo, "burnout", false, {}});
-  p.state_events.push_back({"apogee", Direction::Rising,
-                            [](double, ConstVec y, const Branch&) { return y[1]; }, false, {}});
-  p.state_events.push_back({"drop", Direction::Falling,
-                            [](double, ConstVec y, const Branch&) { return y[1]; }, false, {}});
+  const Problem p = toys::launcher_events(sys);
   const auto r = integrate_rk4(p, steps(0.03), {});
   BOOST_REQUIRE_EQUAL(r.events.size(), 3u);
   BOOST_TEST(r.events[2].name == "apogee");

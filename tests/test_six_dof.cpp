@@ -155,3 +155,28 @@ BOOST_AUTO_TEST_CASE(rhs_is_pure) {
   sys.rhs(0.3, y, d2, b);
   for (std::size_t i = 0; i < y.size(); ++i) BOOST_TEST(d1[i] == d2[i]);
 }
+
+BOOST_AUTO_TEST_CASE(evaluate_dynamics_is_evaluate_without_the_euler_angles) {
+  // The event functions use evaluate_dynamics: every dynamic quantity must be evaluate()'s.
+  const Vehicle v = spinning_rocket();
+  const SixDof sys(v);
+  std::vector<double> y = sys.initial_state();
+  y[sys.layout().v_B + 2] = 4.0;
+  y[sys.layout().w_B + 1] = 0.3;
+  Branch b;
+  FlightPoint full, dyn;
+  sys.evaluate(0.3, y, b, full);
+  sys.evaluate_dynamics(0.3, y, b, dyn);
+  for (int k = 0; k < 3; ++k) {
+    BOOST_TEST(dyn.accel_I[k] == full.accel_I[k]);
+    BOOST_TEST(dyn.v_I[k] == full.v_I[k]);
+    BOOST_TEST(dyn.force_B[k] == full.force_B[k]);
+    BOOST_TEST(dyn.moment_B[k] == full.moment_B[k]);
+  }
+  BOOST_TEST(dyn.udot_free == full.udot_free);
+  BOOST_TEST(dyn.aero.qbar == full.aero.qbar);
+  BOOST_TEST(dyn.aero.mach == full.aero.mach);
+  BOOST_TEST(dyn.mass.mass_kg == full.mass.mass_kg);
+  BOOST_TEST(full.euler.theta != 0.0);  // the launch elevation: evaluate() did fill it
+  BOOST_TEST(dyn.euler.theta == 0.0);   // skipped
+}

@@ -49,6 +49,7 @@
 #include "balsim/io/vehicle_yaml.hpp"
 #include "balsim/physics/atmosphere.hpp"
 #include "balsim/sim/simulation.hpp"
+#include "check_report.hpp"
 
 namespace fs = std::filesystem;
 using namespace balsim;
@@ -280,30 +281,9 @@ int run(const fs::path& file, const fs::path& out, bool quiet) {
     x["alpha_theory_deg"] = r.fit.alpha_th;
     j["runs"].push_back(x);
   }
-  fs::create_directories(out);
-  std::ofstream(out / "epicyclic.md") << md.str();
-  std::ofstream(out / "epicyclic.json") << j.dump(1);
-  if (!quiet) std::cout << md.str();
-  std::cout << "epicyclic: " << (all ? "PASS" : "FAIL") << "\n";
-  return all ? 0 : 1;
+  return balsim::validation::write_check_report(out, "epicyclic", md.str(), j, all, quiet, "epicyclic");
 }
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  fs::path file, out = "validation-out";
-  bool quiet = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--vehicle" && i + 1 < argc) file = argv[++i];
-    else if (a == "--out" && i + 1 < argc) out = argv[++i];
-    else if (a == "--quiet") quiet = true;
-    else { std::cerr << "usage: epicyclic_check --vehicle FILE --out DIR [--quiet]\n"; return 2; }
-  }
-  try {
-    return run(file, out, quiet);
-  } catch (const std::exception& e) {
-    std::cerr << "epicyclic_check: " << e.what() << "\n";
-    return 2;
-  }
-}
+int main(int argc, char** argv) { return balsim::validation::vehicle_check_main(argc, argv, "epicyclic_check", run); }

@@ -29,6 +29,7 @@
 #include "balsim/dynamics/six_dof.hpp"
 #include "balsim/io/vehicle_yaml.hpp"
 #include "balsim/sim/simulation.hpp"
+#include "check_report.hpp"
 
 namespace fs = std::filesystem;
 using namespace balsim;
@@ -141,30 +142,9 @@ int run(const fs::path& file, const fs::path& out, bool quiet) {
   j["best"] = shot(best);
   for (const auto& s : scan) j["scan"].push_back(shot(s));
   j["accepted"] = {{"burnout_mach", {mach_lo, mach_hi}}, {"range_m", {range_lo, range_hi}}};
-  fs::create_directories(out);
-  std::ofstream(out / "mk66.md") << md.str();
-  std::ofstream(out / "mk66.json") << j.dump(1);
-  if (!quiet) std::cout << md.str();
-  std::cout << "mk66: " << (all ? "PASS" : "FAIL") << "\n";
-  return all ? 0 : 1;
+  return balsim::validation::write_check_report(out, "mk66", md.str(), j, all, quiet, "mk66");
 }
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  fs::path file, out = "validation-out";
-  bool quiet = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--vehicle" && i + 1 < argc) file = argv[++i];
-    else if (a == "--out" && i + 1 < argc) out = argv[++i];
-    else if (a == "--quiet") quiet = true;
-    else { std::cerr << "usage: mk66_check --vehicle FILE --out DIR [--quiet]\n"; return 2; }
-  }
-  try {
-    return run(file, out, quiet);
-  } catch (const std::exception& e) {
-    std::cerr << "mk66_check: " << e.what() << "\n";
-    return 2;
-  }
-}
+int main(int argc, char** argv) { return balsim::validation::vehicle_check_main(argc, argv, "mk66_check", run); }

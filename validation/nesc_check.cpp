@@ -45,6 +45,7 @@
 #include "balsim/physics/frames.hpp"
 #include "balsim/physics/gravity.hpp"
 #include "balsim/sim/simulation.hpp"
+#include "check_report.hpp"
 
 namespace fs = std::filesystem;
 using namespace balsim;
@@ -475,12 +476,8 @@ int run(int case_id, const fs::path& data, const fs::path& out, bool quiet) {
     c["nearest_diff"] = r.nearest_diff;
     j["columns"][r.def.ref] = c;
   }
-  fs::create_directories(out);
-  std::ofstream(out / ("nesc_case" + std::string(nn) + ".md")) << md.str();
-  std::ofstream(out / ("nesc_case" + std::string(nn) + ".json")) << j.dump(1);
-  if (!quiet) std::cout << md.str();
-  std::cout << "nesc case " << case_id << ": " << (all ? "PASS" : "FAIL") << "\n";
-  return all ? 0 : 1;
+  return balsim::validation::write_check_report(out, "nesc_case" + std::string(nn), md.str(), j, all, quiet,
+                                                "nesc case " + std::to_string(case_id));
 }
 
 }  // namespace

@@ -3,10 +3,19 @@
 //   SolverError : an integrator failed (call, flag, t, reason)                → exit 3
 #pragma once
 
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 
 namespace balsim {
+
+/// The key path of element i of a list: "key[i]" (InputError keys name list rows this way).
+/// Built with append: GCC 12 warns falsely (-Wrestrict) on "[" + std::string&&.
+inline std::string indexed_key(const std::string& key, std::size_t i) {
+  std::string s = key;
+  s.append("[").append(std::to_string(i)).append("]");
+  return s;
+}
 
 /// Bad input. `what()` is the full message "file:line:col: key: problem (expected …)".
 class InputError : public std::runtime_error {

@@ -102,6 +102,10 @@ void SixDof::evaluate(double t, ConstVec y, const Branch& branch, FlightPoint& f
   evaluate_impl(t, y, branch, fp, ydot, nullptr);
 }
 
+void SixDof::evaluate_dynamics(double t, ConstVec y, const Branch& branch, FlightPoint& fp) const {
+  evaluate_impl(t, y, branch, fp, {}, nullptr, /*rhs_only=*/true);
+}
+
 void SixDof::evaluate(double t, ConstVec y, const Branch& branch, FlightPoint& fp, Vec ydot,
                       const LegacyPass& pass) const {
   if (pass.block == nullptr) throw std::invalid_argument("SixDof::evaluate: LegacyPass without a block");
@@ -193,15 +197,7 @@ void SixDof::evaluate_impl(double t, ConstVec y, const Branch& branch, FlightPoi
   }
 
   // --- aerodynamics (2.4) ---
-  AeroInput ai;
-  ai.airspeed_B = fp.airspeed_B;
-  ai.w_B = fp.w_B;
-  ai.density = fp.atm.density_kgpm3;
-  ai.sound_speed = fp.atm.sound_speed_mps;
-  ai.cg_R = fp.mass.cg_R;
-  ai.plume_drag = fp.thrust.plume_drag;
-  ai.plume_normal = fp.thrust.plume_normal;
-  ai.plume_cp = fp.thrust.plume_cp;
+  AeroInput ai = aero_input(fp);
   if (legacy != nullptr) {
     // CDRAG = 1.0 on every pass (seed ~1399), = TCCD only inside the block; TCCL, TCCP unused.
     ai.plume_drag = legacy->block_pass ? legacy->block->plume_drag : 1.0;

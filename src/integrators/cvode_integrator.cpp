@@ -45,7 +45,7 @@ class Driver {
         scratch_(n_), y_good_(p.y0), fired_last_(p.state_events.size(), 0),
         roots_(p.state_events.size(), 0) {
     cb_.sys = &sys_;
-    cb_.events = &p.state_events;
+    cb_.problem = &p;
     cb_.n = n_;
     cb_.branch.mode = p.mode0;
   }

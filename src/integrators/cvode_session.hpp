@@ -22,7 +22,7 @@ namespace balsim::detail {
 /// CVODE user data: everything the callbacks need, nothing they own.
 struct CallbackData {
   const OdeSystem* sys = nullptr;
-  const std::vector<StateEvent>* events = nullptr;
+  const Problem* problem = nullptr;  ///< its state events are the root functions
   std::size_t n = 0;
   Branch branch;                 ///< current segment's branch (t) and discrete mode
   std::exception_ptr error;      ///< first exception thrown by a callback
@@ -61,9 +61,9 @@ static int cvode_roots(sunrealtype t, N_Vector y, sunrealtype* gout, void* user)
   auto* cb = static_cast<CallbackData*>(user);
   if (cb->error) return -1;
   try {
-    const ConstVec ys(N_VGetArrayPointer(y), cb->n);
-    const auto& ev = *cb->events;
-    for (std::size_t i = 0; i < ev.size(); ++i) gout[i] = ev[i].g(t, ys, cb->branch);
+    const auto& p = *cb->problem;
+    event_values(p, t, ConstVec(N_VGetArrayPointer(y), cb->n), cb->branch,
+                 Vec(gout, p.state_events.size()));
     return 0;
   } catch (...) {
     if (!cb->error) cb->error = std::current_exception();
@@ -130,7 +130,7 @@ class Session {
     if (n_roots > 0) {
       check(CVodeRootInit(m, n_roots, cvode_roots), "CVodeRootInit", t0, cb.message);
       std::vector<int> dir;
-      for (const auto& e : *cb.events) dir.push_back(static_cast<int>(e.direction));
+      for (const auto& e : cb.problem->state_events) dir.push_back(static_cast<int>(e.direction));
       check(CVodeSetRootDirection(m, dir.data()), "CVodeSetRootDirection", t0, cb.message);
       check(CVodeSetNoInactiveRootWarn(m), "CVodeSetNoInactiveRootWarn", t0);
     }

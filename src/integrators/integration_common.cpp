@@ -18,6 +18,19 @@ void validate_problem(const Problem& p) {
   if (!(p.sample_dt >= 0.0)) throw std::invalid_argument("integrator: sample_dt < 0");
   for (const auto& e : p.state_events)
     if (!e.g) throw std::invalid_argument("integrator: state event '" + e.name + "' has no g");
+  if (p.g_all && !p.state_events.empty()) {
+    // The batched form must be the individual g's, value for value: checked once, at the start.
+    Branch b;
+    b.mode = p.mode0;
+    std::vector<double> all(p.state_events.size());
+    event_values(p, p.t0, p.y0, b, all);
+    for (std::size_t i = 0; i < all.size(); ++i) {
+      const double gi = p.state_events[i].g(p.t0, p.y0, b);
+      if (!(gi == all[i] || (std::isnan(gi) && std::isnan(all[i]))))
+        throw std::invalid_argument("integrator: Problem::g_all differs from state event '" +
+                                    p.state_events[i].name + "' at t0");
+    }
+  }
   for (const auto& e : p.time_events)
     if (!std::isfinite(e.t))
       throw std::invalid_argument("integrator: time event '" + e.name + "' at non-finite t");

@@ -33,9 +33,8 @@ void Rk4Driver::partial(double tau, Vec out) {
 }
 
 void Rk4Driver::eval_g(double t, ConstVec y, std::vector<double>& g) {
-  const auto& ev = p_.state_events;
-  for (std::size_t i = 0; i < ev.size(); ++i) g[i] = ev[i].g(t, y, branch_);
-  res_.stats.root_evals += static_cast<long>(ev.size());
+  event_values(p_, t, y, branch_, g);
+  ++res_.stats.root_evals;
 }
 
 void Rk4Driver::locate(std::size_t i, double h, double g_lo, double g_hi) {

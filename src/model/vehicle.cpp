@@ -21,9 +21,6 @@ std::string num(double v) {
   return buf;
 }
 double deg(double rad) { return rad * (180.0 / std::numbers::pi); }
-std::string idx(const std::string& base, std::size_t i) {
-  return base + "[" + std::to_string(i) + "]";
-}
 
 [[noreturn]] void fail(const std::string& key, const std::string& problem) {
   throw InputError(key, problem);
@@ -49,7 +46,7 @@ void cylindrical(const std::string& key, const Cylindrical& c) {
 void table_rows(const std::string& rows_key, const std::vector<double>& x,
                 const std::vector<const std::vector<double>*>& ys, const char* xname) {
   for (std::size_t i = 0; i < x.size(); ++i) {
-    const std::string key = idx(rows_key, i);
+    const std::string key = indexed_key(rows_key, i);
     finite(key, x[i]);
     for (const auto* y : ys) finite(key, (*y)[i]);
     if (i > 0 && !(x[i] > x[i - 1]))
@@ -81,7 +78,7 @@ void check_aero(const AeroSpec& a) {
   if (a.mach[0] < 0) fail(t + ".rows[0]", "mach " + num(a.mach[0]) + "; expected >= 0");
   for (std::size_t i = 0; i < n; ++i)
     if (a.cd[i] < 0)
-      fail(idx(t + ".rows", i), "cd " + num(a.cd[i]) + "; expected a drag coefficient >= 0");
+      fail(indexed_key(t + ".rows", i), "cd " + num(a.cd[i]) + "; expected a drag coefficient >= 0");
   non_negative("aerodynamics.fxcd", a.fxcd, "a factor");
   non_negative("aerodynamics.fxcn", a.fxcn, "a factor");
   finite("aerodynamics.dxcp_m", a.dxcp_m);
@@ -98,7 +95,7 @@ void check_aero(const AeroSpec& a) {
 }
 
 void check_motor(const MotorType& m, std::size_t i, const std::vector<MotorType>& all) {
-  const std::string k = idx("motors", i);
+  const std::string k = indexed_key("motors", i);
   if (m.name.empty()) fail(k + ".name", "is empty; expected a motor name");
   for (std::size_t j = 0; j < i; ++j)
     if (all[j].name == m.name)
@@ -121,11 +118,11 @@ void check_motor(const MotorType& m, std::size_t i, const std::vector<MotorType>
                                " s; expected a thrust table starting at t = 0 (ignition)");
   for (std::size_t j = 0; j < th.y.size(); ++j)
     if (th.y[j] < 0)
-      fail(idx(k + ".thrust", j), "thrust " + num(th.y[j]) + " N; expected thrust >= 0");
+      fail(indexed_key(k + ".thrust", j), "thrust " + num(th.y[j]) + " N; expected thrust >= 0");
 }
 
 void check_stage(const Stage& s, std::size_t i, std::size_t n_motor_types) {
-  const std::string k = idx("stages", i);
+  const std::string k = indexed_key("stages", i);
   if (n_motor_types == 0)
     fail(k + ".motor", "no motor types are defined; expected an entry of motors");
   if (s.motor_type < 0 || static_cast<std::size_t>(s.motor_type) >= n_motor_types)
@@ -165,7 +162,7 @@ void check_symmetry(const Vehicle& v) {
   if (f != Formulation::Nonrolling) return;
   for (std::size_t i = 0; i < v.stages.size(); ++i) {
     const Stage& s = v.stages[i];
-    const std::string k = idx("stages", i);
+    const std::string k = indexed_key("stages", i);
     if (s.thrust_theta_rad != 0) fail(k + ".theta_deg", why + "theta_deg = 0");
     if (s.motor_count == 1) {  // a single motor must sit on the axis
       if (s.thrust_point.r_m != 0) fail(k + ".thrust_point.r_m", why + "r_m = 0");
@@ -212,7 +209,7 @@ void validate(const Vehicle& v) {
              {&at.dev_temperature_pct, &at.dev_pressure_pct}, "altitude");
   for (std::size_t i = 0; i < at.dev_alt_m.size(); ++i)
     if (at.dev_temperature_pct[i] <= -100 || at.dev_pressure_pct[i] <= -100)
-      fail(idx("environment.atmosphere_deviations", i),
+      fail(indexed_key("environment.atmosphere_deviations", i),
            "a deviation of -100 % or less; expected dT_pct, dp_pct > -100 "
            "(positive absolute temperature and pressure)");
   positive("environment.g0_mps2", v.gravity.g0_mps2, "gravity");

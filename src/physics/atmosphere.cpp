@@ -16,15 +16,6 @@ namespace balsim {
 
 namespace {
 
-/// "key[i]" (built with += : GCC 12 warns falsely (-Wrestrict) on "[" + std::string&&).
-std::string idx(const char* key, std::size_t i) {
-  std::string s = key;
-  s += '[';
-  s += std::to_string(i);
-  s += ']';
-  return s;
-}
-
 std::string fmt_m(double v) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.6g", v);
@@ -131,7 +122,7 @@ void check_deviations(const AtmosphereSpec& s) {
                          std::to_string(n) + ", " + std::to_string(s.dev_temperature_pct.size()) +
                          ", " + std::to_string(s.dev_pressure_pct.size()) + ")");
   for (std::size_t i = 0; i < n; ++i) {
-    const std::string row = idx("environment.atmosphere_deviations", i);
+    const std::string row = indexed_key("environment.atmosphere_deviations", i);
     if (!std::isfinite(s.dev_alt_m[i]))
       throw InputError(row,
                        "altitude is not a finite number");

@@ -38,10 +38,10 @@ MassModel::MassModel(const Vehicle& v) {
   require_nonnegative(a.ixx_kgm2, "airframe.ixx");
   require_nonnegative(a.iyy_kgm2, "airframe.iyy");
   require_nonnegative(a.izz_kgm2, "airframe.izz");
-  add_point(a.mass_kg, r_to_b(to_cartesian_R(a.cg)));
+  add_point(a.mass_kg, R_to_B(to_cartesian_R(a.cg)));
   fixed_J_ += Eigen::Vector3d(a.ixx_kgm2, a.iyy_kgm2, a.izz_kgm2).asDiagonal();  // (2.5,2a–c) I_em
   require_nonnegative(v.payload.mass_kg, "payload.mass");
-  add_point(v.payload.mass_kg, r_to_b(to_cartesian_R(v.payload.cg)));
+  add_point(v.payload.mass_kg, R_to_B(to_cartesian_R(v.payload.cg)));
 
   for (std::size_t i = 0; i < v.stages.size(); ++i) {
     const Stage& st = v.stages[i];
@@ -57,8 +57,8 @@ MassModel::MassModel(const Vehicle& v) {
     const double n = static_cast<double>(layout.count);
     StageMass sm;
     for (const MotorGeometry& m : layout.active()) {
-      add_point(mt.case_mass_kg, r_to_b(m.case_cg_R));
-      const Eigen::Vector3d p = r_to_b(m.propellant_cg_R);
+      add_point(mt.case_mass_kg, R_to_B(m.case_cg_R));
+      const Eigen::Vector3d p = R_to_B(m.propellant_cg_R);
       sm.s += p / n;                 // equal split between the motors
       sm.j += point_tensor(p) / n;
     }
@@ -103,13 +103,13 @@ void MassModel::evaluate(std::span<const double> propellant_per_stage_kg,
   const Eigen::Matrix3d Id = Eigen::Matrix3d::Identity();
   const Eigen::Matrix3d Q = S.squaredNorm() * Id - S * S.transpose();  // m²(|c|²1 − ccᵀ)
   out.mass_kg = m;
-  out.cg_R = r_to_b(c);  // L_RB is its own inverse
+  out.cg_R = R_to_B(c);  // L_RB is its own inverse
   out.inertia_B = J - Q / m;                                  // (2.5,2a–f), parallel axis
   if (!flowing) {
     // Nothing burns: m_dot, S_dot, J_dot are +0, and the formulas below give exactly +0 in
     // every rate (each is +0 − (±0) or +0 + (±0)); set them directly.
     out.mass_dot_kgps = 0.0;
-    out.cg_dot_R = r_to_b(Eigen::Vector3d::Zero());
+    out.cg_dot_R = R_to_B(Eigen::Vector3d::Zero());
     out.inertia_dot_B.setZero();
     return;
   }
@@ -117,7 +117,7 @@ void MassModel::evaluate(std::span<const double> propellant_per_stage_kg,
   const Eigen::Matrix3d Q_dot =
       2.0 * S.dot(S_dot) * Id - S_dot * S.transpose() - S * S_dot.transpose();
   out.mass_dot_kgps = m_dot;
-  out.cg_dot_R = r_to_b(c_dot);
+  out.cg_dot_R = R_to_B(c_dot);
   out.inertia_dot_B = J_dot - Q_dot / m + (m_dot / (m * m)) * Q;  // (2.5,6) generalised
 }
 

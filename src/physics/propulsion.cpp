@@ -195,7 +195,7 @@ void Propulsion::evaluate(double t_branch, double t, const Eigen::Vector3d& cg_R
     const double T = s.cthr * T_table;  // per motor
     for (const MotorGeometry& m : s.layout.active()) {
       const Eigen::Vector3d F = T * m.direction_B;                          // (A2,4)
-      const Eigen::Vector3d r = r_to_b(m.thrust_point_R - cg_R);           // (A2,6), (A2,8)
+      const Eigen::Vector3d r = R_to_B(m.thrust_point_R - cg_R);           // (A2,6), (A2,8)
       out.force_B += F;
       out.moment_B += r.cross(F) + m.nozzle_torque_m * F;                 // (A2,7),(A2,9),(A2,5)
       out.thrust_N += std::abs(T);

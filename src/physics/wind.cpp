@@ -13,15 +13,6 @@ namespace balsim {
 
 namespace {
 
-/// "key[i]" (built with += : GCC 12 warns falsely (-Wrestrict) on "[" + std::string&&).
-std::string idx(const char* key, std::size_t i) {
-  std::string s = key;
-  s += '[';
-  s += std::to_string(i);
-  s += ']';
-  return s;
-}
-
 std::string num(double v) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.9g", v);
@@ -36,7 +27,7 @@ void check(const WindSpec& s) {
                                  ", " + std::to_string(s.w2_mps.size()) + ", " +
                                  std::to_string(s.w3_mps.size()) + ")");
   for (std::size_t i = 0; i < n; ++i) {
-    const std::string row = idx("environment.wind", i);
+    const std::string row = indexed_key("environment.wind", i);
     if (!std::isfinite(s.alt_m[i]))
       throw InputError(row, "altitude is not a finite number");
     if (i > 0 && !(s.alt_m[i] > s.alt_m[i - 1]))

@@ -1,6 +1,8 @@
 #include "balsim/sim/simulation.hpp"
 
 #include <algorithm>
+#include <array>
+#include <memory>
 #include <cmath>
 #include <numbers>
 
@@ -43,6 +45,40 @@ MaxRates max_rates(const SixDof& sys, const FlightPoint& fp) {
   r.mach_dot = Vdot / a - V * a_h * hdot / (a * a);
   return r;
 }
+
+/// The flight's state-event functions, all from one SixDof::evaluate_dynamics at (t, y; branch):
+///   liftoff      on the rail, the free axial acceleration rises through zero (2.7,1b);
+///   rail_exit    s − s_G rises through zero (2.7,3);
+///   apogee       the vertical ground speed ż_I (z down) rises through zero;
+///   max_qbar, max_mach   the time derivative falls through zero (a local maximum; maxima at a
+///                discontinuity, e.g. at burnout, are rows of their own and the summary takes
+///                the largest of all);
+///   termination  the height above the launch point falls through ALTST (A1.2 item 7).
+class FlightEvents {
+ public:
+  enum Index : std::size_t { kLiftoff, kRailExit, kApogee, kMaxQbar, kMaxMach, kTermination, kCount };
+  explicit FlightEvents(const SixDof& sys) : sys_(sys), S_(sys.layout()), launch_(sys.vehicle().launch),
+                                             alt_stop_m_(sys.vehicle().sim.alt_stop_m) {}
+  void all(double t, ConstVec y, const Branch& b, Vec g) const {
+    FlightPoint fp;
+    sys_.evaluate_dynamics(t, y, b, fp);
+    const MaxRates rates = max_rates(sys_, fp);
+    const auto mode = static_cast<LaunchMode>(b.mode);
+    const Vec3 r(y[S_.r_I], y[S_.r_I + 1], y[S_.r_I + 2]);
+    g[kLiftoff] = mode == LaunchMode::Held ? fp.udot_free : 1.0;
+    g[kRailExit] = mode == LaunchMode::Free ? 1.0 : rail_distance(launch_, r) - launch_.rail_length_m;
+    g[kApogee] = fp.v_I.z();
+    g[kMaxQbar] = rates.qbar_dot;
+    g[kMaxMach] = rates.mach_dot;
+    g[kTermination] = -r.z() - alt_stop_m_;
+  }
+
+ private:
+  const SixDof& sys_;
+  StateLayout S_;
+  LaunchSpec launch_;
+  double alt_stop_m_;
+};
 
 }  // namespace
 
@@ -127,56 +163,27 @@ Problem make_problem(const SixDof& sys, double sample_dt) {
     if (!is_named) p.time_events.push_back({t, "", false, {}});
   }
 
-  const LaunchSpec launch = v.launch;
-  const double alt_stop = v.sim.alt_stop_m;
-  const SixDof* sp = &sys;
-  // liftoff: on the rail, the free axial acceleration rises through zero (2.7,1b).
-  p.state_events.push_back(
-      {"liftoff", Direction::Rising,
-       [sp](double t, ConstVec y, const Branch& b) {
-         if (static_cast<LaunchMode>(b.mode) != LaunchMode::Held) return 1.0;
-         FlightPoint fp;
-         sp->evaluate(t, y, b, fp);
-         return fp.udot_free;
-       },
-       false, [](double, Vec, int& mode) { mode = static_cast<int>(LaunchMode::Sliding); }});
-  // rail_exit: s − s_G rises through zero (2.7,3).
-  p.state_events.push_back(
-      {"rail_exit", Direction::Rising,
-       [launch, S](double, ConstVec y, const Branch& b) {
-         if (static_cast<LaunchMode>(b.mode) == LaunchMode::Free) return 1.0;
-         const Vec3 r(y[S.r_I], y[S.r_I + 1], y[S.r_I + 2]);
-         return rail_distance(launch, r) - launch.rail_length_m;
-       },
-       false, [](double, Vec, int& mode) { mode = static_cast<int>(LaunchMode::Free); }});
-  // apogee: vertical ground speed ż_I (z down) rises through zero.
-  p.state_events.push_back({"apogee", Direction::Rising,
-                            [sp](double t, ConstVec y, const Branch& b) {
-                              FlightPoint fp;
-                              sp->evaluate(t, y, b, fp);
-                              return fp.v_I.z();
-                            },
-                            false, {}});
-  // max_qbar, max_mach: the time derivative falls through zero (a local maximum). Maxima at a
-  // discontinuity (e.g. at burnout) are rows of their own: the summary takes the largest of all.
-  p.state_events.push_back({"max_qbar", Direction::Falling,
-                            [sp](double t, ConstVec y, const Branch& b) {
-                              FlightPoint fp;
-                              sp->evaluate(t, y, b, fp);
-                              return max_rates(*sp, fp).qbar_dot;
-                            },
-                            false, {}});
-  p.state_events.push_back({"max_mach", Direction::Falling,
-                            [sp](double t, ConstVec y, const Branch& b) {
-                              FlightPoint fp;
-                              sp->evaluate(t, y, b, fp);
-                              return max_rates(*sp, fp).mach_dot;
-                            },
-                            false, {}});
-  // termination: height above the launch point falls through ALTST (A1.2 item 7).
-  p.state_events.push_back({"termination", Direction::Falling,
-                            [S, alt_stop](double, ConstVec y, const Branch&) { return -y[S.r_I + 2] - alt_stop; },
-                            true, {}});
+  // The state events, in FlightEvents::Index order. Their g's share one flight point: each
+  // g alone evaluates all of them (exactly as the batched g_all the integrators call).
+  const auto ev = std::make_shared<const FlightEvents>(sys);
+  const auto one = [ev](FlightEvents::Index i) {
+    return [ev, i](double t, ConstVec y, const Branch& b) {
+      std::array<double, FlightEvents::kCount> g;
+      ev->all(t, y, b, g);
+      return g[i];
+    };
+  };
+  const auto to_mode = [](LaunchMode m) {
+    return [m](double, Vec, int& mode) { mode = static_cast<int>(m); };
+  };
+  p.state_events = {
+      {"liftoff", Direction::Rising, one(FlightEvents::kLiftoff), false, to_mode(LaunchMode::Sliding)},
+      {"rail_exit", Direction::Rising, one(FlightEvents::kRailExit), false, to_mode(LaunchMode::Free)},
+      {"apogee", Direction::Rising, one(FlightEvents::kApogee), false, {}},
+      {"max_qbar", Direction::Falling, one(FlightEvents::kMaxQbar), false, {}},
+      {"max_mach", Direction::Falling, one(FlightEvents::kMaxMach), false, {}},
+      {"termination", Direction::Falling, one(FlightEvents::kTermination), true, {}}};
+  p.g_all = [ev](double t, ConstVec y, const Branch& b, Vec out) { ev->all(t, y, b, out); };
   return p;
 }
 
@@ -192,6 +199,14 @@ FlightResult simulate(const SixDof& sys, const RunOptions& opt) {
   std::vector<double> last_y;
   double last_t = 0.0;
   int last_mode = 0;
+  // The end of the flight: the Final record, or after a failure the last good state.
+  const auto fill_final = [&](const FlightPoint& fp, double t) {
+    sum.final_mass_kg = fp.mass.mass_kg;
+    sum.flight_time_s = t;
+    sum.range_m = fp.r_I.x() - v.launch.x0_m;
+    sum.cross_range_m = fp.r_I.y() - v.launch.y0_m;
+    sum.impact_speed_mps = speed(fp);
+  };
   Recorder rec = [&](const Record& r) {
     last_y.assign(r.y.begin(), r.y.end());
     last_t = r.t;
@@ -234,13 +249,7 @@ FlightResult simulate(const SixDof& sys, const RunOptions& opt) {
       }
     }
     if (r.kind == RecordKind::Initial) sum.initial_mass_kg = fp.mass.mass_kg;
-    if (r.kind == RecordKind::Final) {
-      sum.final_mass_kg = fp.mass.mass_kg;
-      sum.flight_time_s = r.t;
-      sum.range_m = fp.r_I.x() - v.launch.x0_m;
-      sum.cross_range_m = fp.r_I.y() - v.launch.y0_m;
-      sum.impact_speed_mps = speed(fp);
-    }
+    if (r.kind == RecordKind::Final) fill_final(fp, r.t);
   };
   for (std::size_t i = 0; i < v.stages.size(); ++i) {
     StageSummary st;
@@ -251,6 +260,15 @@ FlightResult simulate(const SixDof& sys, const RunOptions& opt) {
     sum.propellant_loaded_kg += v.motor_types[v.stages[i].motor_type].propellant_mass_kg * v.stages[i].motor_count;
   }
 
+  // A fixed-step method cannot retry a step that left a model's range: the run ends there, with
+  // what was computed up to the last recorded state.
+  const auto step_failed = [&](const char* method, const OutOfModelRange& e) {
+    res.integration.status = Status::SolverFailure;
+    res.integration.message = std::string(method) + " step failed: " + e.what();
+    res.integration.t_final = last_t;
+    res.integration.y_final = last_y;
+    res.integration.mode_final = last_mode;
+  };
   switch (opt.integrator) {
     case IntegratorKind::Cvode: res.integration = integrate_cvode(p, opt.cvode, rec); break;
     case IntegratorKind::Rk4: {
@@ -260,12 +278,7 @@ FlightResult simulate(const SixDof& sys, const RunOptions& opt) {
       try {
         res.integration = integrate_rk4(p, rk, rec);
       } catch (const OutOfModelRange& e) {
-        // A fixed-step method cannot retry: the run ends here, with what was computed.
-        res.integration.status = Status::SolverFailure;
-        res.integration.message = std::string("rk4 step failed: ") + e.what();
-        res.integration.t_final = last_t;
-        res.integration.y_final = last_y;
-        res.integration.mode_final = last_mode;
+        step_failed("rk4", e);
       }
       break;
     }
@@ -289,11 +302,7 @@ FlightResult simulate(const SixDof& sys, const RunOptions& opt) {
           res.warnings.push_back("legacy: " + std::to_string(tot.rows) + " output rows; the 1983 program ends "
                                  "the shot at row 200 (A1.2 item 8: t_max/DELPT + 1 <= 200)");
       } catch (const OutOfModelRange& e) {
-        res.integration.status = Status::SolverFailure;
-        res.integration.message = std::string("legacy step failed: ") + e.what();
-        res.integration.t_final = last_t;
-        res.integration.y_final = last_y;
-        res.integration.mode_final = last_mode;
+        step_failed("legacy", e);
       }
       break;
     }
@@ -305,11 +314,7 @@ FlightResult simulate(const SixDof& sys, const RunOptions& opt) {
     Branch b;
     b.mode = res.integration.mode_final;
     sys.evaluate(res.integration.t_final, res.y_final, b, fp);
-    sum.final_mass_kg = fp.mass.mass_kg;
-    sum.flight_time_s = res.integration.t_final;
-    sum.range_m = fp.r_I.x() - v.launch.x0_m;
-    sum.cross_range_m = fp.r_I.y() - v.launch.y0_m;
-    sum.impact_speed_mps = speed(fp);
+    fill_final(fp, res.integration.t_final);
   }
   if (!sum.apogee_from_event) { sum.apogee_m = max_alt; sum.apogee_time_s = max_alt_t; }
   sum.apogee_above_launch_m = sum.apogee_m - v.launch.altitude_m;

@@ -70,6 +70,21 @@ struct FlightPoint {
   Vec3 accel_I = Vec3::Zero();      ///< cg acceleration in F_I [m/s²]
 };
 
+/// The aerodynamic model's input at a flight point (airspeed, rates, air data, cg, the burning
+/// stage's plume factors; α, β by atan2), as SixDof evaluates it outside the legacy loop.
+inline AeroInput aero_input(const FlightPoint& fp) noexcept {
+  AeroInput ai;
+  ai.airspeed_B = fp.airspeed_B;
+  ai.w_B = fp.w_B;
+  ai.density = fp.atm.density_kgpm3;
+  ai.sound_speed = fp.atm.sound_speed_mps;
+  ai.cg_R = fp.mass.cg_R;
+  ai.plume_drag = fp.thrust.plume_drag;
+  ai.plume_normal = fp.thrust.plume_normal;
+  ai.plume_cp = fp.thrust.plume_cp;
+  return ai;
+}
+
 /// What the 1983 main loop computes only in its thrust/mass block (listing statements 300–331,
 /// seed ~1419–1684) and then reuses on the next pass: thrust forces and moments, propellant
 /// flow, mass, cg, inertia tensor and its rate. See docs/legacy.md and SixDof::block().
@@ -101,6 +116,9 @@ class SixDof final : public OdeSystem {
 
   /// All derived quantities at (t, y) on `branch`; fills ydot when non-empty.
   void evaluate(double t, ConstVec y, const Branch& branch, FlightPoint& fp, Vec ydot = {}) const;
+  /// The same without the output-only quantities: fp.euler keeps its default (the event
+  /// functions' form; every other member equals evaluate()'s bit for bit).
+  void evaluate_dynamics(double t, ConstVec y, const Branch& branch, FlightPoint& fp) const;
 
   /// The legacy loop's evaluation (docs/legacy.md): mass properties, thrust and flows are
   /// taken from `pass.block` instead of being computed at (t, y); α = ATAN(W/U) (statement
@@ -126,7 +144,7 @@ class SixDof final : public OdeSystem {
   const Wind& wind() const noexcept { return wind_; }
 
  private:
-  /// rhs_only: fp is discarded (rhs()), so output-only quantities (fp.euler) are skipped.
+  /// rhs_only: output-only quantities (fp.euler) are skipped (rhs(), evaluate_dynamics()).
   void evaluate_impl(double t, ConstVec y, const Branch& branch, FlightPoint& fp, Vec ydot,
                      const LegacyPass* legacy, bool rhs_only = false) const;
 

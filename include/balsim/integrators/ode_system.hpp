@@ -88,11 +88,26 @@ struct Problem {
   double t_end = 0.0;                   ///< final time (time limit); reaching it is not an error
   std::vector<TimeEvent> time_events;   ///< any order; integrators sort them
   std::vector<StateEvent> state_events;
+  /// Optional: every state event's g at one (t, y; branch) in one call, out[i] =
+  /// state_events[i].g(t, y, branch) bit for bit (out.size() == state_events.size()). For events
+  /// that share costly work — balsim's flight events share one 6-DOF flight-point evaluation —
+  /// so that integrators, which always need all of them at once, do that work once. Integrators
+  /// call `event_values`; `validate_problem` checks the identity at (t0, y0).
+  std::function<void(double t, ConstVec y, const Branch& branch, Vec out)> g_all;
   double sample_dt = 0.0;               ///< output grid t0 + k·sample_dt (0 → no samples)
   /// For fixed-step methods: is any motor burning on the step that starts at t
   /// (picks dt_burn vs dt_coast). Empty → always the coast step.
   std::function<bool(double t)> burning;
 };
+
+/// All state-event values at (t, y; branch): Problem::g_all if set, else each g in turn.
+inline void event_values(const Problem& p, double t, ConstVec y, const Branch& branch, Vec out) {
+  if (p.g_all) {
+    p.g_all(t, y, branch, out);
+    return;
+  }
+  for (std::size_t i = 0; i < p.state_events.size(); ++i) out[i] = p.state_events[i].g(t, y, branch);
+}
 
 struct SolverStats {
   long steps = 0;
@@ -100,7 +115,7 @@ struct SolverStats {
   long error_test_failures = 0;
   long nonlinear_iterations = 0;
   long nonlinear_convergence_failures = 0;
-  long root_evals = 0;
+  long root_evals = 0;    ///< evaluations of the state events at one (t, y) (CVODE's nge)
   long restarts = 0;      ///< stops at discontinuities / events followed by re-initialisation
   double wall_time_s = 0.0;
   double max_projection = 0.0;  ///< largest correction applied by OdeSystem::project

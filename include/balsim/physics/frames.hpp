@@ -45,7 +45,8 @@ Eigen::Vector4d quat_rate(const Eigen::Vector4d& q_wxyz, const Vec3& w_B) noexce
 /// normalised inside (the integrators keep it unit-length; this guards round-off only).
 Mat3 dcm_IB_from_quat(const Eigen::Vector4d& q_wxyz) noexcept;
 
-/// F_R vector components → F_B components (π rotation about y).
+/// F_R vector components → F_B components: L_RB v = (−v_x, v_y, −v_z) (π rotation about y;
+/// its own inverse, so it also maps F_B → F_R).
 inline Vec3 R_to_B(const Vec3& v_R) noexcept { return {-v_R.x(), v_R.y(), -v_R.z()}; }
 
 /// Wraps an angle to (−π, π].

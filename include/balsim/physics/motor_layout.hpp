@@ -33,16 +33,12 @@
 #include <Eigen/Core>
 
 #include "balsim/model/vehicle.hpp"
+#include "balsim/physics/frames.hpp"  // R_to_B
 
 namespace balsim {
 
 /// F_R Cartesian coordinates of a cylindrical position: (x, r cos φ, r sin φ) [m].
 Eigen::Vector3d to_cartesian_R(const Cylindrical& c) noexcept;
-
-/// F_B components of an F_R vector: L_RB v = (−v_x, v_y, −v_z) (rotation by π about y).
-inline Eigen::Vector3d r_to_b(const Eigen::Vector3d& v_R) noexcept {
-  return {-v_R.x(), v_R.y(), -v_R.z()};
-}
 
 /// Unit thrust direction in F_B from the Appendix 2 Euler angles (A2,1),(A2,4):
 /// phi = φ_TH, theta = θ_TH (DTHR), delta = δ_TH (ATHR) [rad].
