@@ -108,6 +108,34 @@ BOOST_AUTO_TEST_CASE(solver_failure_exits_3_and_keeps_what_was_computed) {
   fs::remove_all(d);
 }
 
+BOOST_AUTO_TEST_CASE(fixed_step_failure_exits_3_and_keeps_rows_and_statistics) {
+  // robot9 with RK4 / the legacy loop at (dt_burn, dt_coast) = (0.1, 0.5) s: the spinning body's
+  // fast modes make the fixed step unstable and the state leaves the US 1976 range within ~3 s
+  // (measured: both fail at t = 3.1 s). A fixed step cannot be retried smaller: the run must end
+  // on the last completed step, exit 3, and keep its rows and its step counts.
+  for (const std::string integ : {"rk4", "legacy"}) {
+    const fs::path d = fresh_dir("fixedfail_" + integ);
+    const int rc = run("run '" + kSrc + "/vehicles/robot9.yaml' --integrator " + integ +
+                           " --dt-burn 0.1 --dt-coast 0.5 -q --output-dir '" + (d / "out").string() + "'",
+                       (d / "log").string());
+    BOOST_TEST(rc == 3, integ);
+    const auto j = nlohmann::json::parse(slurp(d / "out" / "summary.json"));
+    BOOST_TEST(j["status"] == "solver_failure", integ);
+    const std::string reason = j["failure"]["reason"].get<std::string>();
+    BOOST_TEST(reason.find(integ + ": the step from t = ") == 0u, reason);
+    BOOST_TEST(reason.find("US1976 atmosphere") != std::string::npos, reason);
+    BOOST_TEST(j["solver_statistics"]["steps"].get<long>() > 5, integ);  // the counts are kept
+    BOOST_TEST(j["solver_statistics"]["rhs_evals"].get<long>() >= 4 * j["solver_statistics"]["steps"].get<long>());
+    // The last row is the "end" row at the failure's last good time, which the summary reports.
+    const std::string csv = slurp(d / "out" / "trajectory.csv");
+    const std::string last = csv.substr(csv.rfind('\n', csv.size() - 2) + 1);
+    BOOST_TEST(last.find(",end") != std::string::npos, last);
+    BOOST_TEST(std::stod(last) == j["flight_time_s"].get<double>());
+    BOOST_TEST(std::stod(last) == j["failure"]["t_s"].get<double>());
+    fs::remove_all(d);
+  }
+}
+
 BOOST_AUTO_TEST_CASE(deck_runs_directly) {
   const fs::path d = fresh_dir("deck");
   fs::create_directories(d);

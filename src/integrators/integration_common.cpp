@@ -58,11 +58,20 @@ double SampleGrid::next() const noexcept {
   return std::min(t0_ + static_cast<double>(k_) * dt_, t_end_);
 }
 
-void Emitter::record(RecordKind kind, double t, ConstVec y, int mode) const {
+void Emitter::remember(double t, ConstVec y, int mode) {
+  if (!(t >= last_t_)) return;
+  last_t_ = t;
+  last_y_.assign(y.begin(), y.end());
+  last_mode_ = mode;
+}
+
+void Emitter::record(RecordKind kind, double t, ConstVec y, int mode) {
+  remember(t, y, mode);
   if (rec_) rec_(Record{kind, t, y, mode, nullptr});
 }
 
-void Emitter::event(const std::string& name, double t, ConstVec y, int mode) const {
+void Emitter::event(const std::string& name, double t, ConstVec y, int mode) {
+  remember(t, y, mode);
   hits_.push_back(EventHit{name, t, std::vector<double>(y.begin(), y.end())});
   if (rec_) rec_(Record{RecordKind::Event, t, y, mode, &name});
 }

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <limits>
 #include <span>
 #include <string>
 #include <vector>
@@ -38,16 +39,26 @@ class SampleGrid {
   long k_ = 1, k_max_ = 0;
 };
 
-/// Sends records to the (possibly empty) recorder and collects the EventHits.
+/// Sends records to the (possibly empty) recorder and collects the EventHits. Remembers the
+/// latest time sent and its state, so that a run that fails inside a step can end on the
+/// latest state it recorded.
 class Emitter {
  public:
   Emitter(const Recorder& rec, std::vector<EventHit>& hits) : rec_(rec), hits_(hits) {}
-  void record(RecordKind kind, double t, ConstVec y, int mode) const;
-  void event(const std::string& name, double t, ConstVec y, int mode) const;
+  void record(RecordKind kind, double t, ConstVec y, int mode);
+  void event(const std::string& name, double t, ConstVec y, int mode);
+  /// Time of the latest record or event sent (−∞ before the first).
+  double last_t() const noexcept { return last_t_; }
+  const std::vector<double>& last_y() const noexcept { return last_y_; }
+  int last_mode() const noexcept { return last_mode_; }
 
  private:
+  void remember(double t, ConstVec y, int mode);
   const Recorder& rec_;
   std::vector<EventHit>& hits_;
+  double last_t_ = -std::numeric_limits<double>::infinity();
+  std::vector<double> last_y_;
+  int last_mode_ = 0;
 };
 
 /// Applies sys.project to y and returns the Euclidean norm of the correction;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <string>
 #include <vector>
@@ -259,28 +260,42 @@ IntegrationResult LegacyLoop::run(LegacyTotals* totals) {
   pass(c, true, tb, true);  // KUTTA = 4, GOTO 4: the first pass, with the block, at t = 0
   bool first = true;
   double h = 0.0;
-  while (!full_step(c, first, h, tb)) {
-    first = false;
-    double t_full = kNaN;
-    h = delt_;
-    if (aligned_) {  // end on the next discontinuity; slack as the RK4 driver's
-      const double slack = 1e-6 * delt_;
-      while (di_ < disc_.size() && disc_[di_] <= c.time + slack) ++di_;
-      t_full = c.time + delt_;
-      if (di_ < disc_.size() && t_full > disc_[di_] - slack) t_full = disc_[di_];
+  PassState good;  // the state after the last completed full step (what a failure ends on)
+  try {
+    while (!full_step(c, first, h, tb)) {
+      good = c;
+      first = false;
+      double t_full = kNaN;
+      h = delt_;
+      if (aligned_) {  // end on the next discontinuity; slack as the RK4 driver's
+        const double slack = 1e-6 * delt_;
+        while (di_ < disc_.size() && disc_[di_] <= c.time + slack) ++di_;
+        t_full = c.time + delt_;
+        if (di_ < disc_.size() && t_full > disc_[di_] - slack) t_full = disc_[di_];
+      }
+      const double t_next = std::isnan(t_full) ? c.time + h : t_full;
+      if (interpolated_ && t_next > v_.sim.t_stop_s - 1e-6 * delt_) t_full = v_.sim.t_stop_s;  // end on TSTOP
+      if (!std::isnan(t_full)) h = t_full - c.time;
+      if (aligned_) {  // classic RK4 one-sided: k1 again, on the new step's branch
+        tb = 0.5 * (c.time + t_full);
+        pass(c, true, tb, true);
+      }
+      prev_ = c;
+      step(c, h, t_full, tb, true);
     }
-    const double t_next = std::isnan(t_full) ? c.time + h : t_full;
-    if (interpolated_ && t_next > v_.sim.t_stop_s - 1e-6 * delt_) t_full = v_.sim.t_stop_s;  // end on TSTOP
-    if (!std::isnan(t_full)) h = t_full - c.time;
-    if (aligned_) {  // classic RK4 one-sided: k1 again, on the new step's branch
-      tb = 0.5 * (c.time + t_full);
-      pass(c, true, tb, true);
-    }
-    prev_ = c;
-    step(c, h, t_full, tb, true);
+    res_.status = ended_by_altitude_ ? Status::TerminalEvent : Status::Ok;
+    res_.message = res_.status == Status::TerminalEvent ? "termination" : "";
+  } catch (const OutOfModelRange& e) {
+    // A fixed step cannot be retried smaller: the shot ends on the last completed full step,
+    // keeping every row and counter computed so far (as a CVODE failure does).
+    if (good.y.empty()) throw;  // the very first step: nothing was completed
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "legacy: the step from t = %.9g s left a model's range: ", good.time);
+    c = good;
+    out_.record(RecordKind::Final, c.time, c.y, c.mode);
+    res_.status = Status::SolverFailure;
+    res_.message = buf + std::string(e.what());
   }
-  res_.status = ended_by_altitude_ ? Status::TerminalEvent : Status::Ok;
-  res_.message = res_.status == Status::TerminalEvent ? "termination" : "";
   res_.t_final = c.time;
   res_.y_final = c.y;
   res_.mode_final = c.mode;

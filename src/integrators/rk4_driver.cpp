@@ -1,9 +1,11 @@
 #include "rk4_driver.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <limits>
 
+#include "balsim/error.hpp"
 #include "balsim/integrators/rk4_integrator.hpp"
 
 namespace balsim::detail {
@@ -184,6 +186,29 @@ IntegrationResult Rk4Driver::finish(Status st, std::string message) {
 }
 
 IntegrationResult Rk4Driver::run() {
+  try {
+    return run_steps();
+  } catch (const OutOfModelRange& e) {
+    // A fixed step cannot be retried smaller: the run ends on the latest state it reached —
+    // the last step's end, or a partial step recorded inside the failing step — keeping every
+    // row and counter computed so far (as a CVODE failure does).
+    const double t_step = t_;
+    if (out_.last_t() > t_) {
+      t_ = out_.last_t();
+      y_ = out_.last_y();
+      branch_.mode = out_.last_mode();
+    }
+    return finish(Status::SolverFailure, fmt_failure(t_step, e.what()));
+  }
+}
+
+std::string Rk4Driver::fmt_failure(double t_step, const char* why) const {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "rk4: the step from t = %.9g s left a model's range: ", t_step);
+  return buf + std::string(why);
+}
+
+IntegrationResult Rk4Driver::run_steps() {
   project(y_);
   out_.record(RecordKind::Initial, t_, y_, branch_.mode);
   // Time events at t0: recorded, then handlers, like any other time event.

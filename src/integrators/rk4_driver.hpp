@@ -16,9 +16,13 @@ namespace balsim::detail {
 class Rk4Driver {
  public:
   Rk4Driver(const Problem& p, const Rk4Settings& s, const Recorder& rec);
+  /// The whole run. An OutOfModelRange from the rhs or an event function ends it with
+  /// Status::SolverFailure (Final record at the latest state reached); other exceptions propagate.
   IntegrationResult run();
 
  private:
+  IntegrationResult run_steps();
+  std::string fmt_failure(double t_step, const char* why) const;
   /// Something to emit inside a step; `order` breaks ties: 0 sample, 1 state, 2 time event.
   struct Item {
     double t;

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -116,11 +117,13 @@ std::string summary_text(const Vehicle& v, const FlightResult& r) {
   t += fmt::format("  max dyn pressure {:14.1f} Pa     at {:.4f} s\n", s.max_qbar_pa, s.max_qbar_time_s);
   if (s.rail_exit_time_s)
     t += fmt::format("  rail exit        {:14.4f} s      at {:.4f} m/s\n", *s.rail_exit_time_s, *s.rail_exit_speed_mps);
+  std::size_t name_w = 10;  // the stage names in one column, however long
+  for (const auto& st : s.stages) name_w = std::max(name_w, st.name.size());
   for (const auto& st : s.stages) {
-    if (st.failed) { t += fmt::format("  stage {:<10} FAILED (never ignites)\n", st.name); continue; }
+    if (st.failed) { t += fmt::format("  stage {:<{}} FAILED (never ignites)\n", st.name, name_w); continue; }
     if (st.burnout_time_s)
-      t += fmt::format("  stage {:<10} burnout {:9.4f} s  {:10.3f} m/s  Mach {:6.3f}  {:10.2f} m ASL\n", st.name,
-                       *st.burnout_time_s, *st.burnout_speed_mps, *st.burnout_mach, *st.burnout_altitude_m);
+      t += fmt::format("  stage {:<{}} burnout {:9.4f} s  {:10.3f} m/s  Mach {:6.3f}  {:10.2f} m ASL\n", st.name,
+                       name_w, *st.burnout_time_s, *st.burnout_speed_mps, *st.burnout_mach, *st.burnout_altitude_m);
   }
   t += fmt::format("  mass             {:.6f} kg → {:.6f} kg (propellant loaded {:.6f} kg)\n", s.initial_mass_kg,
                    s.final_mass_kg, s.propellant_loaded_kg);

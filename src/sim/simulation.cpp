@@ -288,6 +288,7 @@ FlightResult simulate(const SixDof& sys, const RunOptions& opt) {
       LegacyTotals tot;
       try {
         res.integration = integrate_legacy(sys, ls, rec, &tot);
+        if (res.integration.status == Status::SolverFailure) break;  // the last good state, below
         // The summary holds what OUTAB prints (docs/legacy.md), not balsim's located values.
         sum.listing_values = true;
         sum.range_m = tot.range_x_m;
