@@ -76,3 +76,40 @@ BOOST_AUTO_TEST_CASE(mk66) {
 BOOST_AUTO_TEST_CASE(robot9) { check_vehicle("robot9.yaml"); }
 
 BOOST_AUTO_TEST_CASE(crv7_bats) { check_vehicle("crv7_bats.yaml"); }
+
+BOOST_AUTO_TEST_CASE(cvode_trajectory_does_not_depend_on_the_sample_grid) {
+  // The output grid must not change the computation: CVODE's samples are interpolated in the
+  // step that passes them, and its step sequence (including the initial step after each restart)
+  // never sees the grid. So the flight, its events and the state at every time two grids share
+  // are identical, bit for bit, for sample_dt 0.1 s, 0.05 s, 0.037 s and no samples at all.
+  const SixDof sys(load_vehicle(std::string(BALSIM_SOURCE_DIR) + "/vehicles/robot9.yaml"));
+  const auto fly = [&](double sample_dt) {
+    RunOptions o;
+    o.sample_dt = sample_dt;
+    return simulate(sys, o);
+  };
+  const FlightResult a = fly(0.1), b = fly(0.05), c = fly(0.037), d = fly(1e9);  // 1e9 s: no samples
+  for (const FlightResult* r : {&b, &c, &d}) {
+    BOOST_TEST(r->integration.stats.steps == a.integration.stats.steps);
+    BOOST_TEST(r->integration.stats.rhs_evals == a.integration.stats.rhs_evals);
+    BOOST_TEST(r->summary.range_m == a.summary.range_m);
+    BOOST_TEST(r->summary.apogee_m == a.summary.apogee_m);
+    BOOST_TEST(r->summary.flight_time_s == a.summary.flight_time_s);
+    BOOST_REQUIRE_EQUAL(r->events.size(), a.events.size());
+    for (std::size_t i = 0; i < a.events.size(); ++i) {
+      BOOST_TEST(r->events[i].name == a.events[i].name);
+      BOOST_TEST(r->events[i].t_s == a.events[i].t_s);
+    }
+  }
+  // k·0.1 == (2k)·0.05 exactly in binary (0.05 is 0.1/2): every sample of a is a sample of b.
+  std::size_t compared = 0, j = 0;
+  for (std::size_t i = 0; i < a.rows.size(); ++i) {
+    if (!a.row_event[i].empty()) continue;
+    while (j < b.rows.size() && (!b.row_event[j].empty() || b.rows[j][0] < a.rows[i][0])) ++j;
+    BOOST_REQUIRE(j < b.rows.size());
+    BOOST_TEST(b.rows[j][0] == a.rows[i][0]);
+    BOOST_TEST(b.row_state[j] == a.row_state[i], "t = " << a.rows[i][0]);
+    ++compared;
+  }
+  BOOST_TEST(compared > 1000u);  // the 1179 samples of a 117.96 s flight
+}

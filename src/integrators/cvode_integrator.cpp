@@ -2,9 +2,12 @@
 //  * The run is split into segments between consecutive TimeEvent times. In a segment
 //    [ta, tb] the rhs sees Branch{t = (ta+tb)/2, mode}; CVODE never steps past tb
 //    (CVodeSetStopTime), so an evaluation at tb uses the left piece.
-//  * CVode is called in CV_NORMAL mode towards min(next sample time, tb): CVODE steps past
-//    a sample time and interpolates it (CVodeGetDky) — no extra steps are taken for
-//    output. CvodeSettings::max_steps therefore bounds the steps between two such targets.
+//  * CVode is called in CV_ONE_STEP mode towards tb: after each step, the sample times it
+//    passed are interpolated in that step (CVodeGetDky) — no extra steps are taken for
+//    output, and since the initial step after a (re)start is estimated towards tb rather
+//    than towards the next sample, the trajectory does not depend on sample_dt.
+//    CvodeSettings::max_steps bounds the steps between two output times (CVODE's mxstep in
+//    CV_NORMAL mode); more is CV_TOO_MUCH_WORK.
 //  * At tb: the sample at tb (left limit) is emitted first, then the named time events at
 //    tb (state before any handler), then all their handlers run in input order, then the
 //    state is projected and CVODE re-initialised (CVodeReInit; a terminal one ends the run).
@@ -75,6 +78,7 @@ class Driver {
     std::copy(y.begin(), y.end(), y_good_.begin());
   }
   double recover_after_failure(Vec y);
+  bool samples_through(double t_to, ConstVec y_to);
   bool bdf() const noexcept { return s_.method == CvodeSettings::Method::Bdf; }
   IntegrationResult finish(Status st, double t, ConstVec y, std::string message);
 
@@ -163,6 +167,24 @@ double Driver::recover_after_failure(Vec y) {
   return t_good_;
 }
 
+/// Records every sample time not yet recorded up to t_to (a few ulps included): the state at
+/// t_to itself is y_to, the others lie in CVODE's last step and are interpolated there
+/// (CVodeGetDky). Returns whether any was recorded.
+bool Driver::samples_through(double t_to, ConstVec y_to) {
+  bool any = false;
+  for (; !grid_.done() && grid_.next() <= t_to + detail::same_time_tolerance(t_to, grid_.next()); grid_.advance()) {
+    const double ts = grid_.next();
+    if (t_to - ts <= detail::same_time_tolerance(ts, t_to)) {
+      out_.record(RecordKind::Sample, ts, y_to, cb_.branch.mode);
+    } else {
+      check(CVodeGetDky(ses_->mem(), ts, 0, ses_->dense()), "CVodeGetDky", ts, cb_.message);
+      out_.record(RecordKind::Sample, ts, ConstVec(N_VGetArrayPointer(ses_->dense()), n_), cb_.branch.mode);
+    }
+    any = true;
+  }
+  return any;
+}
+
 IntegrationResult Driver::finish(Status st, double t, ConstVec y, std::string message) {
   if (ses_) ses_->harvest(res_.stats, bdf());
   out_.record(RecordKind::Final, t, y, cb_.branch.mode);
@@ -195,21 +217,24 @@ IntegrationResult Driver::run() {
       const double seg_end = ti < tev_.size() ? tev_[ti]->t : p_.t_end;
       cb_.branch.t = 0.5 * (seg_start + seg_end);
       bool stop_set = false;
+      long steps_since_output = 0;
       for (;;) {
-        const bool sample = !grid_.done() && grid_.next() <= seg_end;
-        const double tout = sample ? grid_.next() : seg_end;
-        if (tout - t <= detail::same_time_tolerance(t, tout)) {  // already there
-          if (!sample) break;
-          out_.record(RecordKind::Sample, tout, y, cb_.branch.mode);
-          grid_.advance();
-          continue;
+        if (seg_end - t <= detail::same_time_tolerance(t, seg_end)) {  // already there
+          samples_through(seg_end, y);
+          break;
         }
         if (!stop_set) {
           check(CVodeSetStopTime(ses_->mem(), seg_end), "CVodeSetStopTime", t, cb_.message);
           stop_set = true;
         }
+        if (steps_since_output >= s_.max_steps)  // CVODE's mxstep, counted as in CV_NORMAL mode
+          check(CV_TOO_MUCH_WORK, "CVode", t,
+                std::to_string(s_.max_steps) + " steps taken since the last output time (CvodeSettings::max_steps)");
         double tret = t;
-        const int flag = CVode(ses_->mem(), tout, ses_->y(), &tret, CV_NORMAL);
+        // One step at a time towards the segment end: the initial step after a (re)start is
+        // then estimated from the segment, not from the next output time, so the trajectory
+        // does not depend on sample_dt; samples are interpolated in the step just taken.
+        const int flag = CVode(ses_->mem(), seg_end, ses_->y(), &tret, CV_ONE_STEP);
         if (cb_.error) std::rethrow_exception(cb_.error);
         if (flag < 0) {
           std::string why = cb_.message;  // before recovery calls can overwrite it
@@ -217,9 +242,12 @@ IntegrationResult Driver::run() {
           t = recover_after_failure(y);
           check(flag, "CVode", t, why);
         }
+        ++steps_since_output;
+        if (samples_through(tret, y)) steps_since_output = 0;
         t = tret;
         cb_.range_message.clear();
         if (flag == CV_ROOT_RETURN) {
+          steps_since_output = 0;
           const Outcome o = roots_at(t, y);
           if (o == Outcome::Terminal) return finish(Status::TerminalEvent, t, y, terminal_name_);
           if (o == Outcome::Restart) {
@@ -230,11 +258,7 @@ IntegrationResult Driver::run() {
           continue;
         }
         save_good(t, y);
-        if (sample) {
-          out_.record(RecordKind::Sample, tout, y, cb_.branch.mode);
-          grid_.advance();
-        }
-        if (tout >= seg_end) {
+        if (flag == CV_TSTOP_RETURN || t >= seg_end) {
           t = seg_end;
           break;
         }

@@ -106,6 +106,7 @@ class Session {
     // Before CVodeInit: every vector CVODE and the nonlinear solver clone from y inherit it.
     if (!s.stock_vector_kernels) use_fast_serial_kernels(y_.get());
     std::copy(y0.begin(), y0.end(), N_VGetArrayPointer(y_.get()));
+    dense_.reset(require(N_VClone(y_.get()), "N_VClone", t0));  // samples (CVodeGetDky)
     const bool bdf = s.method == CvodeSettings::Method::Bdf;
     mem_.reset(require(CVodeCreate(bdf ? CV_BDF : CV_ADAMS, ctx_.get()), "CVodeCreate", t0));
     void* m = mem_.get();
@@ -137,6 +138,7 @@ class Session {
   }
   void* mem() const noexcept { return mem_.get(); }
   N_Vector y() const noexcept { return y_.get(); }
+  N_Vector dense() const noexcept { return dense_.get(); }
   Vec state() const noexcept { return Vec(N_VGetArrayPointer(y_.get()), static_cast<std::size_t>(n_)); }
 
   /// Adds CVODE's counters to `st`. CVodeReInit zeroes the integrator's counters, but the
@@ -160,6 +162,7 @@ class Session {
   sunindextype n_;
   ContextOwner ctx_;
   VectorOwner y_;
+  VectorOwner dense_;
   MatrixOwner A_;
   LinearSolverOwner ls_;
   NonlinearSolverOwner nls_;

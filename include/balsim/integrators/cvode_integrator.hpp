@@ -14,7 +14,8 @@ namespace balsim {
 /// TimeEvent (CVodeSetStopTime) and re-initialises there; locates StateEvents with
 /// CVODE's rootfinding (direction honoured via CVodeSetRootDirection), applies their
 /// handlers, re-initialises. Samples on the p.sample_dt grid come from CVodeGetDky
-/// (dense output), never from extra steps.
+/// (dense output) in the step that passes them, never from extra steps; CVODE steps towards
+/// the next discontinuity (CV_ONE_STEP), so the trajectory does not depend on sample_dt.
 /// A solver failure does not throw: the result has Status::SolverFailure, the message
 /// (call, flag, t, reason), and everything recorded up to the failure. Exceptions
 /// thrown by the system's rhs or event functions propagate (after clean-up).

@@ -10,7 +10,7 @@ struct CvodeSettings {
   Method method = Method::Adams;  ///< Adams + fixed-point iteration; BDF + dense linear solver
   double rtol = 1e-10;            ///< keeps position error ~1 mm on robot9 (see README)
   double atol = 1e-8;             ///< absolute tolerance, every component (SI units)
-  long max_steps = 2000000;       ///< CVodeSetMaxNumSteps, per call
+  long max_steps = 2000000;       ///< most steps between two outputs (samples, events, restarts): CVODE's mxstep
   double h_init = 0.0;            ///< 0 → CVODE's own estimate
   double h_max = 0.0;             ///< 0 → unlimited
   int max_order = 0;              ///< 0 → method default (Adams 12, BDF 5)
