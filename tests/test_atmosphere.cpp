@@ -296,3 +296,67 @@ BOOST_AUTO_TEST_CASE(invalid_deviation_tables_are_input_errors) {
   s.dev_pressure_pct = {std::numeric_limits<double>::quiet_NaN(), 0.0};
   BOOST_CHECK_THROW(Atmosphere{s}, balsim::InputError);
 }
+
+namespace {
+
+/// Central difference of every column of at() over ±dh, for comparison with gradient().
+balsim::AtmosphereGradient central(const Atmosphere& a, double h, double dh) {
+  const auto up = a.at(h + dh), dn = a.at(h - dh);
+  return {(up.temperature_K - dn.temperature_K) / (2 * dh), (up.pressure_Pa - dn.pressure_Pa) / (2 * dh),
+          (up.density_kgpm3 - dn.density_kgpm3) / (2 * dh), (up.sound_speed_mps - dn.sound_speed_mps) / (2 * dh)};
+}
+
+void check_gradient_against_differences(const Atmosphere& a, const std::vector<double>& heights) {
+  for (double h : heights) {
+    BOOST_TEST_CONTEXT("h = " << h) {
+      const auto g = a.gradient(h);
+      const auto c = central(a, h, 0.5);
+      // Central differences over ±0.5 m are O(dh²): relative truncation error ~ (dh/H_scale)² with
+      // the pressure scale height H ≈ 6–8 km, i.e. ~1e-8; round-off in the differences of p
+      // (~1e5 Pa, rel. 1e-16) adds ~1e-11 relative. 1e-6 leaves margin and catches any wrong
+      // factor (e.g. a missing dH/dh = (r0/(r0+h))², 1 − 2.5e-3 at 8 km).
+      BOOST_TEST(close_rel(g.pressure_Papm, c.pressure_Papm, 1e-6));
+      BOOST_TEST(close_rel(g.density_kgpm3_per_m, c.density_kgpm3_per_m, 1e-6));
+      // T is linear in H (curved in h only through dH/dh): its difference is exact to ~1e-9.
+      BOOST_TEST(std::fabs(g.temperature_Kpm - c.temperature_Kpm) <= 1e-9);
+      BOOST_TEST(std::fabs(g.sound_speed_mps_per_m - c.sound_speed_mps_per_m) <= 1e-9);
+    }
+  }
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(gradient_us1976_is_the_derivative_inside_every_layer) {
+  const Atmosphere a(spec(AtmosphereModel::US1976));
+  // One altitude inside each of the seven layers (away from the bases by more than 0.5 m).
+  check_gradient_against_differences(a, {-3000.0, 5000.0, 15000.0, 25000.0, 40000.0, 49000.0, 60000.0, 80000.0});
+  // In the isothermal 11–20 km layer dT/dh is exactly 0; sea level by hand: dT/dh = −0.0065 K/m
+  // (dH/dh = 1 at h = 0), dp/dh = −g0·ρ0 = −9.80665 × 1.225 Pa/m to the table's ρ0 digits.
+  BOOST_TEST(a.gradient(15000.0).temperature_Kpm == 0.0);
+  BOOST_TEST(close_rel(a.gradient(0.0).temperature_Kpm, -0.0065, 1e-15));
+  BOOST_TEST(close_rel(a.gradient(0.0).pressure_Papm, -9.80665 * 1.2250, 1e-4));  // ρ0 = 1.2250 (4 digits)
+}
+
+BOOST_AUTO_TEST_CASE(gradient_at_a_layer_base_is_the_layer_above) {
+  // 11 km' geopotential: the troposphere's lapse ends; above it T is constant.
+  const Atmosphere a(spec(AtmosphereModel::US1976));
+  const double h11 = 11000.0 * balsim::us1976::kR0_m / (balsim::us1976::kR0_m - 11000.0);  // geometric
+  BOOST_TEST(std::fabs(a.gradient(h11 + 1e-6).temperature_Kpm) == 0.0);
+  BOOST_TEST(a.gradient(h11 - 1.0).temperature_Kpm < -0.006);
+}
+
+BOOST_AUTO_TEST_CASE(gradient_legacy1962_and_with_deviations) {
+  check_gradient_against_differences(Atmosphere(spec(AtmosphereModel::Legacy1962)), {0.0, 3000.0, 9000.0, 20000.0});
+  // Deviations linear in altitude between rows 0 and 10 km: the product rule's table-slope term.
+  AtmosphereSpec s = spec(AtmosphereModel::US1976);
+  s.dev_alt_m = {0.0, 10000.0};
+  s.dev_temperature_pct = {0.0, 10.0};
+  s.dev_pressure_pct = {5.0, -5.0};
+  const Atmosphere d(s);
+  check_gradient_against_differences(d, {1000.0, 5000.0, 9000.0});
+  // Above the last row the deviations are held: the gradient is the standard one scaled.
+  const Atmosphere st(spec(AtmosphereModel::US1976));
+  BOOST_TEST(close_rel(d.gradient(12000.0).temperature_Kpm, 1.1 * st.gradient(12000.0).temperature_Kpm, 1e-15));
+  BOOST_TEST(close_rel(d.gradient(12000.0).pressure_Papm, 0.95 * st.gradient(12000.0).pressure_Papm, 1e-14));
+  BOOST_CHECK_THROW(d.gradient(90000.0), balsim::OutOfModelRange);
+}

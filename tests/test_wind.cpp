@@ -137,3 +137,15 @@ BOOST_AUTO_TEST_CASE(invalid_tables_and_altitudes) {
   const Wind w(three_rows());
   BOOST_CHECK_THROW(w.at_I(std::numeric_limits<double>::quiet_NaN()), std::domain_error);
 }
+
+BOOST_AUTO_TEST_CASE(slope_is_the_segment_above_and_zero_where_held) {
+  // dW/dh by hand from three_rows(): [0, 1000] m: (10, 0, 1)/1000; [1000, 3000] m: (20, −10, −1)/2000.
+  const Wind w(three_rows());
+  BOOST_TEST(near(w.slope_I(500.0), Eigen::Vector3d(0.01, 0.0, 0.001), kTol));
+  BOOST_TEST(near(w.slope_I(1000.0), Eigen::Vector3d(0.01, -0.005, -0.0005), kTol));  // at a row: the piece above
+  BOOST_TEST(near(w.slope_I(2999.0), Eigen::Vector3d(0.01, -0.005, -0.0005), kTol));
+  BOOST_TEST(near(w.slope_I(3000.0), Eigen::Vector3d::Zero(), 0.0));  // held from the last row up
+  BOOST_TEST(near(w.slope_I(-10.0), Eigen::Vector3d::Zero(), 0.0));   // held below the first
+  BOOST_TEST(near(Wind(WindSpec{}).slope_I(100.0), Eigen::Vector3d::Zero(), 0.0));
+  BOOST_CHECK_THROW(w.slope_I(std::numeric_limits<double>::quiet_NaN()), std::domain_error);
+}

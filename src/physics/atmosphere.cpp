@@ -79,15 +79,28 @@ void check_us1976_range(double h) {
                             " m is outside the model's range [-5000, 86000] m");
 }
 
+/// The layer of geopotential altitude H (the one above at a base).
+const Layer& us1976_layer(double H) {
+  const auto& t = layers();
+  int i = kLayers - 1;
+  while (i > 0 && H < t[i].H_m) --i;  // H < 0 (down to −5 km) extends layer 0
+  return t[i];
+}
+
 /// Standard (T_M, p) at geometric altitude h.
 std::array<double, 2> us1976_tp(double h) {
   check_us1976_range(h);
   const double H = us1976::geopotential_m(h);
-  const auto& t = layers();
-  int i = kLayers - 1;
-  while (i > 0 && H < t[i].H_m) --i;  // H < 0 (down to −5 km) extends layer 0
-  const Layer& b = t[i];
+  const Layer& b = us1976_layer(H);
   return {b.T_K + b.L_Kpm * (H - b.H_m), layer_pressure(b, H)};
+}
+
+/// d/dh of the standard (T_M, p) at geometric altitude h, given T and p there.
+std::array<double, 2> us1976_tp_slope(double h, double T, double p) {
+  const double H = us1976::geopotential_m(h);
+  const double s = us1976::kR0_m / (us1976::kR0_m + h);
+  const double dHdh = s * s;
+  return {us1976_layer(H).L_Kpm * dHdh, -kGMR * p / T * dHdh};  // hydrostatic, every layer
 }
 
 // ------------------------------------------------------------- Legacy 1962 --------
@@ -168,6 +181,36 @@ AtmosphereState Atmosphere::from_tp(double T, double p) const {
 AtmosphereState Atmosphere::standard(double h) const {
   const auto tp = model_ == AtmosphereModel::US1976 ? us1976_tp(h) : legacy_tp(h);
   return from_tp(tp[0], tp[1]);
+}
+
+AtmosphereGradient Atmosphere::gradient(double h) const {
+  const auto tp = model_ == AtmosphereModel::US1976 ? us1976_tp(h) : legacy_tp(h);  // range checks
+  const double T = tp[0], p = tp[1];
+  std::array<double, 2> d;
+  if (model_ == AtmosphereModel::US1976) {
+    d = us1976_tp_slope(h, T, p);
+  } else {
+    const double R = legacy1962::kRE_m / (h + legacy1962::kRE_m);
+    const double dT = -legacy1962::kLapse_Kpm * R * R;  // d/dh of h·R is R²
+    d = {dT, legacy1962::kExponent * p / T * dT};
+  }
+  double fT = 1.0, fp = 1.0, dfT = 0.0, dfp = 0.0;
+  if (!dev_alt_m_.empty()) {
+    fT = 1.0 + interpolate(dev_alt_m_, dev_t_pct_, h) / 100.0;
+    fp = 1.0 + interpolate(dev_alt_m_, dev_p_pct_, h) / 100.0;
+    if (h < dev_alt_m_.back()) {  // held constant from the last row up: slope 0 there
+      dfT = interpolate_slope(dev_alt_m_, dev_t_pct_, h) / 100.0;
+      dfp = interpolate_slope(dev_alt_m_, dev_p_pct_, h) / 100.0;
+    }
+  }
+  const AtmosphereState st = from_tp(T * fT, p * fp);
+  AtmosphereGradient g;
+  g.temperature_Kpm = d[0] * fT + T * dfT;
+  g.pressure_Papm = d[1] * fp + p * dfp;
+  g.density_kgpm3_per_m =
+      st.density_kgpm3 * (g.pressure_Papm / st.pressure_Pa - g.temperature_Kpm / st.temperature_K);
+  g.sound_speed_mps_per_m = 0.5 * st.sound_speed_mps * g.temperature_Kpm / st.temperature_K;
+  return g;
 }
 
 AtmosphereState Atmosphere::at(double h) const {

@@ -72,6 +72,14 @@ Eigen::Vector3d Wind::at_I(double h) const {
           interpolate(alt_m_, w3_, h)};
 }
 
+Eigen::Vector3d Wind::slope_I(double h) const {
+  if (!std::isfinite(h))
+    throw std::domain_error("wind: altitude " + num(h) + " m is not a finite number");
+  if (calm_ || alt_m_.size() < 2 || h < alt_m_.front() || h >= alt_m_.back()) return Eigen::Vector3d::Zero();
+  return {interpolate_slope(alt_m_, w1_, h), interpolate_slope(alt_m_, w2_, h),
+          interpolate_slope(alt_m_, w3_, h)};
+}
+
 Eigen::Vector3d airspeed_B(const Eigen::Matrix3d& L_BI, const Eigen::Vector3d& v_ground_B,
                            const Eigen::Vector3d& wind_I) {
   return v_ground_B - L_BI * wind_I;  // (2.4,4) with (u_Bg, v_Bg, w_Bg) = L_BI·W (2.8,1)

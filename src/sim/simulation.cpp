@@ -19,9 +19,8 @@ constexpr double kDeg = 180.0 / std::numbers::pi;
 double speed(const FlightPoint& fp) { return fp.v_I.norm(); }
 
 /// Time derivatives of q̄ and Mach along the trajectory, for locating their maxima by root
-/// finding: q̄' = ½ ρ_h ḣ V² + ρ V V̇, M' = V̇/a − V a_h ḣ / a², V̇ = V_air·(a_I − W_h ḣ)/V.
-/// The altitude gradients ρ_h, a_h, W_h are central differences over ±0.5 m (exact for the
-/// piecewise-linear wind away from its breakpoints; relative error ~1e-9 for the atmosphere).
+/// finding: q̄' = ½ ρ_h ḣ V² + ρ V V̇, M' = V̇/a − V a_h ḣ / a², V̇ = V_air·(a_I − W_h ḣ)/V, with
+/// the exact altitude derivatives ρ_h, a_h (Atmosphere::gradient) and W_h (Wind::slope_I).
 struct MaxRates {
   double qbar_dot = 0.0, mach_dot = 0.0;
 };
@@ -31,18 +30,13 @@ MaxRates max_rates(const SixDof& sys, const FlightPoint& fp) {
   const Vec3 air_I = fp.v_I - fp.wind_I;
   const double V = air_I.norm();
   if (V == 0.0) return r;
-  const Atmosphere& atm = sys.atmosphere();
-  constexpr double dh = 0.5;
-  const double h = std::clamp(fp.altitude_m, atm.min_altitude_m() + dh, atm.max_altitude_m() - dh);
-  const AtmosphereState up = atm.at(h + dh), dn = atm.at(h - dh);
-  const double rho_h = (up.density_kgpm3 - dn.density_kgpm3) / (2 * dh);
-  const double a_h = (up.sound_speed_mps - dn.sound_speed_mps) / (2 * dh);
-  const Vec3 W_h = (sys.wind().at_I(h + dh) - sys.wind().at_I(h - dh)) / (2 * dh);
+  const AtmosphereGradient grad = sys.atmosphere().gradient(fp.altitude_m);
+  const Vec3 W_h = sys.wind().slope_I(fp.altitude_m);
   const double hdot = -fp.v_I.z();
   const double Vdot = air_I.dot(fp.accel_I - W_h * hdot) / V;
   const double rho = fp.atm.density_kgpm3, a = fp.atm.sound_speed_mps;
-  r.qbar_dot = 0.5 * rho_h * hdot * V * V + rho * V * Vdot;
-  r.mach_dot = Vdot / a - V * a_h * hdot / (a * a);
+  r.qbar_dot = 0.5 * grad.density_kgpm3_per_m * hdot * V * V + rho * V * Vdot;
+  r.mach_dot = Vdot / a - V * grad.sound_speed_mps_per_m * hdot / (a * a);
   return r;
 }
 

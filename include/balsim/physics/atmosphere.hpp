@@ -5,7 +5,7 @@
 //
 // Models (AtmosphereSpec::model):
 //   US1976 (default) — U.S. Standard Atmosphere 1976, lower seven layers, valid for
-//     −5 000 m ≤ h ≤ 86 000 m geometric (outside: std::domain_error).
+//     −5 000 m ≤ h ≤ 86 000 m geometric (outside: OutOfModelRange, a std::domain_error).
 //       H = r0·h/(r0 + h)                                  geopotential altitude [m']
 //       T = T_b + L_b·(H − H_b)                            (layer b: H_b ≤ H < H_b+1)
 //       p = p_b·(T_b/T)^(g0'·M0/(R*·L_b))                 L_b ≠ 0
@@ -27,7 +27,7 @@
 //     The report states validity for h ≤ 11 100 m (troposphere); like the report and
 //     the listing, balsim keeps the same formulas above that. T reaches 0 K at
 //     h ≈ 44 642 m (max_altitude_m()); at or above it, and below −5 000 m,
-//     at()/standard() throw std::domain_error.
+//     at()/standard() throw OutOfModelRange (a std::domain_error).
 //
 // Deviations (A1.2 items 76–79): tables altitude ASL [m] → ΔT [%], Δp [%], linearly
 // interpolated, held constant beyond the ends (a single row: constant everywhere):
@@ -45,6 +45,19 @@
 #include <vector>
 
 namespace balsim {
+
+/// Altitude derivatives d/dh (geometric h) of the deviated state — exact derivatives of the
+/// formulas below: dH/dh = (r0/(r0 + h))², dT/dH = L_b, dp/dH = −g0'·M0·p/(R*·T) (both US 1976
+/// branches), Legacy1962 dT/dh = −0.0065·R², dp/dh = 5.255·p·(dT/dh)/T; deviations by the
+/// product rule with the slope of the deviation table; dρ/dh = ρ·(p'_h/p' − T'_h/T'),
+/// da/dh = a·T'_h/(2T'). Where the profile has a kink (a layer base, a deviation-table row) the
+/// derivative of the piece above is returned.
+struct AtmosphereGradient {
+  double temperature_Kpm;        ///< dT'/dh [K/m]
+  double pressure_Papm;          ///< dp'/dh [Pa/m]
+  double density_kgpm3_per_m;    ///< dρ/dh [kg/m⁴]
+  double sound_speed_mps_per_m;  ///< da/dh [1/s]
+};
 
 struct AtmosphereState {
   double temperature_K;    ///< T' [K]
@@ -93,6 +106,8 @@ class Atmosphere {
 
   /// State of the undeviated model at h_asl_m [m]. Same domain as at().
   AtmosphereState standard(double h_asl_m) const;
+  /// d/dh of at(h_asl_m) (see AtmosphereGradient). Same domain as at().
+  AtmosphereGradient gradient(double h_asl_m) const;
 
   /// Upper end of the valid range [m]: 86 000 (US1976, inclusive) or the altitude where
   /// (2.9,1) gives T = 0 (Legacy1962, exclusive: ≈ 44 642 m).

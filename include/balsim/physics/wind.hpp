@@ -34,6 +34,10 @@ class Wind {
   /// std::domain_error for a non-finite altitude.
   Eigen::Vector3d at_I(double h_asl_m) const;
 
+  /// dW/dh in F_I [1/s]: the slope of the table segment above h_asl_m (0 below the first and
+  /// from the last row up, where the wind is held). Same domain as at_I().
+  Eigen::Vector3d slope_I(double h_asl_m) const;
+
   /// True if the wind is zero at every altitude (no rows, or every component 0).
   bool calm() const { return calm_; }
 
