@@ -173,6 +173,18 @@ inline balsim::Problem make(const balsim::OdeSystem& sys, std::vector<double> y0
   return p;
 }
 
+/// Thrown up at v0 from z = 0 (z down): "apogee" when vz rises through 0 (at v0/g), terminal
+/// "impact" when the altitude −z falls through 0 (at 2·v0/g; its g is exactly 0 at t0 and must
+/// not fire there).
+inline balsim::Problem projectile_events(const Projectile& sys, double v0) {
+  balsim::Problem p = make(sys, {0.0, -v0}, 100.0);
+  p.state_events.push_back({"apogee", balsim::Direction::Rising,
+                            [](double, ConstVec y, const Branch&) { return y[1]; }, false, {}});
+  p.state_events.push_back({"impact", balsim::Direction::Falling,
+                            [](double, ConstVec y, const Branch&) { return -y[0]; }, true, {}});
+  return p;
+}
+
 /// Thrown up at v0 from z = 0; at apogee (vz rising through 0) the handler switches `sys` to
 /// half gravity (mode 1); "impact" (z back to 0) is terminal. The fall from H = v0²/2g then takes
 /// sqrt(2H/(g/2)) = √2·v0/g: impact at (1 + √2)·v0/g.

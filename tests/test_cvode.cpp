@@ -61,11 +61,7 @@ BOOST_AUTO_TEST_CASE(projectile_apogee_and_impact_located_to_1e_9_s) {
   // exactly 0 at t0: it must not fire there.
   toys::Projectile sys;
   const double v0 = 50.0;
-  Problem p = make(sys, {0.0, -v0}, 100.0);
-  p.state_events.push_back({"apogee", Direction::Rising,
-                            [](double, ConstVec y, const Branch&) { return y[1]; }, false, {}});
-  p.state_events.push_back({"impact", Direction::Falling,
-                            [](double, ConstVec y, const Branch&) { return -y[0]; }, true, {}});
+  const Problem p = toys::projectile_events(sys, v0);
   std::vector<Captured> rec;
   // rtol 1e-12: the located time error is (position error)/|vz| ≈ rtol·H/v0, far below 1e-9.
   const auto r = integrate_cvode(p, tight(1e-12, 1e-12), toys::capture(rec));

@@ -81,11 +81,7 @@ BOOST_AUTO_TEST_CASE(fourth_order_convergence_on_oscillator) {
 BOOST_AUTO_TEST_CASE(projectile_events_exact) {
   toys::Projectile sys;
   const double v0 = 50.0;
-  Problem p = make(sys, {0.0, -v0}, 100.0);
-  p.state_events.push_back({"apogee", Direction::Rising,
-                            [](double, ConstVec y, const Branch&) { return y[1]; }, false, {}});
-  p.state_events.push_back({"impact", Direction::Falling,
-                            [](double, ConstVec y, const Branch&) { return -y[0]; }, true, {}});
+  const Problem p = toys::projectile_events(sys, v0);
   const auto r = integrate_rk4(p, steps(0.03), {});
   BOOST_TEST(r.status == Status::TerminalEvent);
   BOOST_TEST(r.message == "impact");
