@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
@@ -14,6 +15,17 @@ namespace balsim {
 inline std::string indexed_key(const std::string& key, std::size_t i) {
   std::string s = key;
   s.append("[").append(std::to_string(i)).append("]");
+  return s;
+}
+
+/// The reason of a fixed-step run (RK4, the legacy loop) that ends because a step left a
+/// model's range (OutOfModelRange): a fixed step cannot be retried smaller.
+/// "METHOD: the step from t = T s left a model's range: WHY".
+inline std::string step_left_model_range(const std::string& method, double t_step_s, const std::string& why) {
+  char t[32];
+  std::snprintf(t, sizeof t, "%.9g", t_step_s);
+  std::string s = method;
+  s.append(": the step from t = ").append(t).append(" s left a model's range: ").append(why);
   return s;
 }
 

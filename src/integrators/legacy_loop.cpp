@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <string>
 #include <vector>
@@ -260,10 +259,15 @@ IntegrationResult LegacyLoop::run(LegacyTotals* totals) {
   pass(c, true, tb, true);  // KUTTA = 4, GOTO 4: the first pass, with the block, at t = 0
   bool first = true;
   double h = 0.0;
-  PassState good;  // the state after the last completed full step (what a failure ends on)
+  // The state after the last completed full step: what a failure ends on.
+  double good_t = c.time;
+  std::vector<double> good_y;
+  int good_mode = c.mode;
   try {
     while (!full_step(c, first, h, tb)) {
-      good = c;
+      good_t = c.time;
+      good_y.assign(c.y.begin(), c.y.end());
+      good_mode = c.mode;
       first = false;
       double t_full = kNaN;
       h = delt_;
@@ -288,13 +292,13 @@ IntegrationResult LegacyLoop::run(LegacyTotals* totals) {
   } catch (const OutOfModelRange& e) {
     // A fixed step cannot be retried smaller: the shot ends on the last completed full step,
     // keeping every row and counter computed so far (as a CVODE failure does).
-    if (good.y.empty()) throw;  // the very first step: nothing was completed
-    char buf[96];
-    std::snprintf(buf, sizeof buf, "legacy: the step from t = %.9g s left a model's range: ", good.time);
-    c = good;
+    if (good_y.empty()) throw;  // the very first step: nothing was completed
+    c.time = good_t;
+    c.y = good_y;
+    c.mode = good_mode;
     out_.record(RecordKind::Final, c.time, c.y, c.mode);
     res_.status = Status::SolverFailure;
-    res_.message = buf + std::string(e.what());
+    res_.message = step_left_model_range("legacy", good_t, e.what());
   }
   res_.t_final = c.time;
   res_.y_final = c.y;

@@ -1,7 +1,6 @@
 #include "rk4_driver.hpp"
 
 #include <algorithm>
-#include <cstdio>
 #include <cmath>
 #include <limits>
 
@@ -198,14 +197,8 @@ IntegrationResult Rk4Driver::run() {
       y_ = out_.last_y();
       branch_.mode = out_.last_mode();
     }
-    return finish(Status::SolverFailure, fmt_failure(t_step, e.what()));
+    return finish(Status::SolverFailure, step_left_model_range("rk4", t_step, e.what()));
   }
-}
-
-std::string Rk4Driver::fmt_failure(double t_step, const char* why) const {
-  char buf[96];
-  std::snprintf(buf, sizeof buf, "rk4: the step from t = %.9g s left a model's range: ", t_step);
-  return buf + std::string(why);
 }
 
 IntegrationResult Rk4Driver::run_steps() {

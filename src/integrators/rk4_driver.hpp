@@ -22,7 +22,6 @@ class Rk4Driver {
 
  private:
   IntegrationResult run_steps();
-  std::string fmt_failure(double t_step, const char* why) const;
   /// Something to emit inside a step; `order` breaks ties: 0 sample, 1 state, 2 time event.
   struct Item {
     double t;

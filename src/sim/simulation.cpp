@@ -254,11 +254,12 @@ FlightResult simulate(const SixDof& sys, const RunOptions& opt) {
     sum.propellant_loaded_kg += v.motor_types[v.stages[i].motor_type].propellant_mass_kg * v.stages[i].motor_count;
   }
 
-  // A fixed-step method cannot retry a step that left a model's range: the run ends there, with
-  // what was computed up to the last recorded state.
+  // The integrators end a run whose step leaves a model's range themselves; this catches what
+  // escapes them (the first step of the legacy loop, a recorder call): the run ends on the last
+  // recorded state.
   const auto step_failed = [&](const char* method, const OutOfModelRange& e) {
     res.integration.status = Status::SolverFailure;
-    res.integration.message = std::string(method) + " step failed: " + e.what();
+    res.integration.message = step_left_model_range(method, last_t, e.what());
     res.integration.t_final = last_t;
     res.integration.y_final = last_y;
     res.integration.mode_final = last_mode;
