@@ -48,10 +48,7 @@ BOOST_AUTO_TEST_CASE(toy_problems_are_bit_identical_with_stock_kernels) {
   // Adams with a silent breakpoint and a state event with a handler (restarts), and BDF
   // (dense linear solver) on a stiff problem.
   toys::LauncherRocket rocket;
-  Problem p;
-  p.system = &rocket;
-  p.y0 = {0.0, 0.0};
-  p.t_end = 20.0;
+  Problem p = toys::make(rocket, {0.0, 0.0}, 20.0);
   p.sample_dt = 0.25;
   p.time_events.push_back({rocket.t_ign, "ignition", false, {}});
   p.time_events.push_back({rocket.t_bo, "", false, {}});
@@ -59,10 +56,7 @@ BOOST_AUTO_TEST_CASE(toy_problems_are_bit_identical_with_stock_kernels) {
                             [](double, ConstVec y, const Branch&) { return y[1]; }, false,
                             [](double, Vec y, int&) { y[1] = 0.0; }});
   toys::StiffLinear stiff;
-  Problem q;
-  q.system = &stiff;
-  q.y0 = {2.0, 1.0};
-  q.t_end = 10.0;
+  Problem q = toys::make(stiff, {2.0, 1.0}, 10.0);
   q.sample_dt = 0.5;
   for (const auto& [prob, method] : {std::pair{&p, CvodeSettings::Method::Adams},
                                      std::pair{&q, CvodeSettings::Method::Bdf}}) {

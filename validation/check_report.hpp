@@ -3,6 +3,7 @@
 // and the `--vehicle FILE --out DIR [--quiet]` command line of the single-vehicle checks.
 #pragma once
 
+#include <cstdio>
 #include <exception>
 #include <filesystem>
 #include <iostream>
@@ -13,6 +14,13 @@
 #include "balsim/io/output.hpp"
 
 namespace balsim::validation {
+
+/// x with `digits` significant digits (printf %.*g), for the report tables.
+inline std::string sig(double x, int digits) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%.*g", digits, x);
+  return b;
+}
 
 /// Writes OUT/STEM.md and OUT/STEM.json, prints the markdown unless quiet, then
 /// "LABEL: PASS|FAIL"; returns the process exit status (0 pass, 1 fail).

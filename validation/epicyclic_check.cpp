@@ -203,11 +203,7 @@ Fit fly_and_fit(const Vehicle& v, const Theory& th) {
   return f;
 }
 
-std::string g(double x, int p = 6) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.*g", p, x);
-  return b;
-}
+std::string g(double x, int p = 6) { return balsim::validation::sig(x, p); }
 
 int run(const fs::path& file, const fs::path& out, bool quiet) {
   const Vehicle v0 = load_vehicle_yaml(file.string());

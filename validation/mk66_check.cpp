@@ -65,11 +65,7 @@ Shot fly(const Vehicle& base, double elevation_deg) {
   return s;
 }
 
-std::string g(double x, int p = 5) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.*g", p, x);
-  return b;
-}
+std::string g(double x, int p = 5) { return balsim::validation::sig(x, p); }
 
 int run(const fs::path& file, const fs::path& out, bool quiet) {
   const Vehicle v = load_vehicle_yaml(file.string());

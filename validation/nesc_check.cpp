@@ -263,12 +263,7 @@ struct ColResult {
   bool pass = false;
 };
 
-std::string fmt(double v, int prec = 4) {
-  char b[64];
-  if (v == 0.0) return "0";
-  std::snprintf(b, sizeof b, "%.*g", prec, v);
-  return b;
-}
+std::string fmt(double v, int prec = 4) { return v == 0.0 ? "0" : balsim::validation::sig(v, prec); }
 std::string fixed(double v, int prec) {
   char b[64];
   std::snprintf(b, sizeof b, "%.*f", prec, v);

@@ -79,28 +79,22 @@ void check_us1976_range(double h) {
                             " m is outside the model's range [-5000, 86000] m");
 }
 
-/// The layer of geopotential altitude H (the one above at a base).
-const Layer& us1976_layer(double H) {
-  const auto& t = layers();
-  int i = kLayers - 1;
-  while (i > 0 && H < t[i].H_m) --i;  // H < 0 (down to −5 km) extends layer 0
-  return t[i];
-}
-
-/// Standard (T_M, p) at geometric altitude h.
-std::array<double, 2> us1976_tp(double h) {
+/// Standard (T_M, p) at geometric altitude h; with `slope`, also their d/dh there (dH/dh =
+/// (r0/(r0 + h))², dT/dH = L_b, the hydrostatic dp/dH = −g0'·M0·p/(R*·T) in every layer).
+std::array<double, 2> us1976_tp(double h, std::array<double, 2>* slope = nullptr) {
   check_us1976_range(h);
   const double H = us1976::geopotential_m(h);
-  const Layer& b = us1976_layer(H);
-  return {b.T_K + b.L_Kpm * (H - b.H_m), layer_pressure(b, H)};
-}
-
-/// d/dh of the standard (T_M, p) at geometric altitude h, given T and p there.
-std::array<double, 2> us1976_tp_slope(double h, double T, double p) {
-  const double H = us1976::geopotential_m(h);
-  const double s = us1976::kR0_m / (us1976::kR0_m + h);
-  const double dHdh = s * s;
-  return {us1976_layer(H).L_Kpm * dHdh, -kGMR * p / T * dHdh};  // hydrostatic, every layer
+  const auto& t = layers();
+  int i = kLayers - 1;
+  while (i > 0 && H < t[i].H_m) --i;  // H < 0 (down to −5 km) extends layer 0; at a base: the layer above
+  const Layer& b = t[i];
+  const std::array<double, 2> tp{b.T_K + b.L_Kpm * (H - b.H_m), layer_pressure(b, H)};
+  if (slope != nullptr) {
+    const double r = us1976::kR0_m / (us1976::kR0_m + h);
+    const double dHdh = r * r;
+    *slope = {b.L_Kpm * dHdh, -kGMR * tp[1] / tp[0] * dHdh};
+  }
+  return tp;
 }
 
 // ------------------------------------------------------------- Legacy 1962 --------
@@ -111,7 +105,9 @@ constexpr double kLegacyZeroTHR_m = legacy1962::kT0_K / legacy1962::kLapse_Kpm;
 constexpr double kLegacyZeroT_m =
     kLegacyZeroTHR_m * legacy1962::kRE_m / (legacy1962::kRE_m - kLegacyZeroTHR_m);
 
-std::array<double, 2> legacy_tp(double h) {
+/// (T, p) of (2.9,1–2) at h; with `slope`, also their d/dh (dT/dh = −0.0065·R², as d(h·R)/dh =
+/// R²; dp/dh = 5.255·p·(dT/dh)/T).
+std::array<double, 2> legacy_tp(double h, std::array<double, 2>* slope = nullptr) {
   if (!(h >= legacy1962::kMinAltitude_m))
     throw OutOfModelRange("Legacy1962 atmosphere: altitude " + fmt_m(h) +
                             " m is below the valid range (>= -5000 m)");
@@ -124,6 +120,10 @@ std::array<double, 2> legacy_tp(double h) {
                             " m");
   const double p = legacy1962::kP0_Pa * std::pow(T / legacy1962::kT0_K,
                                                  legacy1962::kExponent);   // (2.9,2)
+  if (slope != nullptr) {
+    const double dT = -legacy1962::kLapse_Kpm * R * R;
+    *slope = {dT, legacy1962::kExponent * p / T * dT};
+  }
   return {T, p};
 }
 
@@ -184,16 +184,9 @@ AtmosphereState Atmosphere::standard(double h) const {
 }
 
 AtmosphereGradient Atmosphere::gradient(double h) const {
-  const auto tp = model_ == AtmosphereModel::US1976 ? us1976_tp(h) : legacy_tp(h);  // range checks
-  const double T = tp[0], p = tp[1];
   std::array<double, 2> d;
-  if (model_ == AtmosphereModel::US1976) {
-    d = us1976_tp_slope(h, T, p);
-  } else {
-    const double R = legacy1962::kRE_m / (h + legacy1962::kRE_m);
-    const double dT = -legacy1962::kLapse_Kpm * R * R;  // d/dh of h·R is R²
-    d = {dT, legacy1962::kExponent * p / T * dT};
-  }
+  const auto tp = model_ == AtmosphereModel::US1976 ? us1976_tp(h, &d) : legacy_tp(h, &d);
+  const double T = tp[0], p = tp[1];
   double fT = 1.0, fp = 1.0, dfT = 0.0, dfp = 0.0;
   if (!dev_alt_m_.empty()) {
     fT = 1.0 + interpolate(dev_alt_m_, dev_t_pct_, h) / 100.0;
