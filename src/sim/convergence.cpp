@@ -437,7 +437,7 @@ ConvergenceStudy run_convergence_study(const SixDof& sys, const ConvergenceSetti
           c.method = cv ? "cvode" : a.run.method;
           c.step_or_tol = a.run.step_or_tol();
           c.quantity = study_quantities()[q].key;
-          c.estimate = std::max(factor * d[q], 4.0 * kEps * std::abs(a.run.value[q]));
+          c.estimate = estimate_from_difference(d[q], a.run.value[q], factor);  // as run --error-estimate
           c.true_error = e.error;
           c.ratio = c.estimate / c.true_error;
           st.estimator_checks.push_back(c);

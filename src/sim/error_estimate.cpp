@@ -68,9 +68,13 @@ const std::vector<StageQuantity>& stage_quantities() {
   return q;
 }
 
-double estimate(double a, double b, double factor) { return std::max(factor * std::abs(a - b), 4.0 * kEps * std::abs(a)); }
+double estimate(double a, double b, double factor) { return estimate_from_difference(std::abs(a - b), a, factor); }
 
 }  // namespace
+
+double estimate_from_difference(double difference, double value, double factor) {
+  return std::max(factor * difference, 4.0 * kEps * std::abs(value));
+}
 
 // The order assumed for Richardson: aligned rk4 keeps order 4 at the shipped vehicles' default
 // steps (validation/convergence.md); unaligned steps straddle thrust-table kinks and jumps, order 1

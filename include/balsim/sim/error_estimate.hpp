@@ -31,6 +31,10 @@ double richardson_order(bool aligned);
 /// 2^p / (2^p − 1) for that order.
 double richardson_factor(bool aligned);
 
+/// The estimate of one quantity from its difference to the check run:
+/// max(factor·|value − value_check|, 4·ε·|value|) (the floor: a few ulps of the value).
+double estimate_from_difference(double difference, double value, double factor);
+
 struct ErrorEstimatePlan {
   RunOptions check;        ///< the second, more accurate run
   double factor = 1.0;     ///< estimate = factor·|primary − check|
