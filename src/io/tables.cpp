@@ -35,13 +35,6 @@ Mat3 droll_BBp(double sigma) {
   return L;
 }
 
-std::size_t column_index(const std::string& name) {
-  const auto& cols = trajectory_columns();
-  for (std::size_t i = 0; i < cols.size(); ++i)
-    if (cols[i].name == name) return i;
-  throw std::logic_error("trajectory column '" + name + "' missing");
-}
-
 }  // namespace
 
 const char* unit_system_name(UnitSystem u) { return u == UnitSystem::Metric ? "metric" : "imperial"; }
@@ -169,7 +162,7 @@ std::vector<TablePoint> table_points(const SixDof& sys, const FlightResult& r) {
   std::vector<double> ydot(S.size);
   for (std::size_t k = 0; k < r.rows.size(); ++k) {
     const std::string& ev = r.row_event[k];
-    if (!(ev.empty() || ev == "start" || ev == "end")) continue;
+    if (!is_grid_row(ev)) continue;
     const double t = r.rows[k][0];
     // The last row repeats a sample when the flight ends on the grid (e.g. at the time limit).
     if (ev == "end" && !out.empty() && std::abs(out.back().fp.t - t) <= 1e-12 * std::max(1.0, std::abs(t))) continue;
@@ -200,7 +193,7 @@ std::vector<double> table_values(int table, const TablePoint& p, const Vehicle& 
     case 1: {
       std::vector<double> row;
       trajectory_row(fp, v, row);  // the aspect angles exactly as trajectory.csv has them
-      static const std::size_t i_el = column_index("aspect_elevation"), i_az = column_index("aspect_azimuth");
+      static const std::size_t i_el = trajectory_column("aspect_elevation"), i_az = trajectory_column("aspect_azimuth");
       const Vec3& vi = fp.v_I;
       return {fp.t, fp.r_I.x(), fp.r_I.y(), fp.height_m, vi.norm(),
               std::atan2(-vi.z(), std::hypot(vi.x(), vi.y())) * kDeg, std::atan2(vi.y(), vi.x()) * kDeg,

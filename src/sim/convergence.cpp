@@ -37,16 +37,9 @@ struct GridTrack {
   std::size_t count = 0;
 };
 
-std::size_t column_index(const std::string& name) {
-  const auto& cols = trajectory_columns();
-  for (std::size_t i = 0; i < cols.size(); ++i)
-    if (cols[i].name == name) return i;
-  throw std::logic_error("trajectory column '" + name + "' missing");
-}
-
 GridTrack grid_track(const FlightResult& r, double sample_dt) {
-  static const std::array<std::size_t, 6> idx = {column_index("x"),  column_index("y"),  column_index("z"),
-                                                 column_index("vx"), column_index("vy"), column_index("vz")};
+  static const std::array<std::size_t, 6> idx = {trajectory_column("x"),  trajectory_column("y"),  trajectory_column("z"),
+                                                 trajectory_column("vx"), trajectory_column("vy"), trajectory_column("vz")};
   GridTrack g;
   for (std::size_t i = 0; i < r.rows.size(); ++i) {
     if (i < r.row_event.size() && !r.row_event[i].empty()) continue;  // samples only

@@ -16,15 +16,6 @@ namespace balsim {
 
 namespace {
 
-std::size_t column(const char* name) {
-  const auto& c = trajectory_columns();
-  for (std::size_t i = 0; i < c.size(); ++i)
-    if (c[i].name == name) return i;
-  throw std::logic_error(std::string("trajectory column ") + name);
-}
-
-bool is_grid_row(const std::string& ev) { return ev.empty() || ev == "start" || ev == "end"; }
-
 CompareRun summarize(const std::string& key, const std::string& what, const Vehicle& v, const FlightResult& r) {
   CompareRun c;
   c.key = key;
@@ -32,8 +23,8 @@ CompareRun summarize(const std::string& key, const std::string& what, const Vehi
   c.status = r.summary.status;
   const auto& s = r.summary;
   const auto& last = r.rows.back();
-  c.q[kRange] = last[column("x")] - v.launch.x0_m;  // the same convention for every run
-  c.q[kCrossRange] = last[column("y")] - v.launch.y0_m;
+  c.q[kRange] = last[trajectory_column("x")] - v.launch.x0_m;  // the same convention for every run
+  c.q[kCrossRange] = last[trajectory_column("y")] - v.launch.y0_m;
   c.q[kFlightTime] = s.flight_time_s;
   c.q[kApogee] = s.apogee_m;
   c.q[kApogeeTime] = s.apogee_time_s;
@@ -87,7 +78,7 @@ class ReferenceAt {
 };
 
 Vec3 row_vec(const std::vector<double>& row, const char* a, const char* b, const char* c) {
-  return Vec3(row[column(a)], row[column(b)], row[column(c)]);
+  return Vec3(row[trajectory_column(a)], row[trajectory_column(b)], row[trajectory_column(c)]);
 }
 
 }  // namespace

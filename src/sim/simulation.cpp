@@ -5,6 +5,7 @@
 #include <memory>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 
 #include "balsim/error.hpp"
 #include "balsim/integrators/cvode_integrator.hpp"
@@ -99,6 +100,13 @@ const std::vector<Column>& trajectory_columns() {
       {"wind_y", "m/s"},   {"wind_z", "m/s"},    {"rail_s", "m"},     {"aspect_azimuth", "deg"},
       {"aspect_elevation", "deg"}, {"launch_mode", "-"}};
   return cols;
+}
+
+std::size_t trajectory_column(const std::string& name) {
+  const auto& cols = trajectory_columns();
+  for (std::size_t i = 0; i < cols.size(); ++i)
+    if (cols[i].name == name) return i;
+  throw std::logic_error("trajectory column '" + name + "' missing");
 }
 
 void trajectory_row(const FlightPoint& fp, const Vehicle& v, std::vector<double>& row) {

@@ -38,6 +38,13 @@ struct Column {
 
 /// The trajectory table's columns (names and units), in order.
 const std::vector<Column>& trajectory_columns();
+/// Index of the column `name` in trajectory_columns() (std::logic_error if there is none).
+std::size_t trajectory_column(const std::string& name);
+/// Is a trajectory row with this event label (FlightResult::row_event) a row of the output
+/// grid — a sample, the first ("start") or the last ("end") — rather than an event row?
+inline bool is_grid_row(const std::string& row_event) {
+  return row_event.empty() || row_event == "start" || row_event == "end";
+}
 
 /// Fills one trajectory row from a flight point (same order as trajectory_columns()).
 void trajectory_row(const FlightPoint& fp, const Vehicle& v, std::vector<double>& row);
