@@ -18,6 +18,13 @@ inline std::string indexed_key(const std::string& key, std::size_t i) {
   return s;
 }
 
+/// A number in a message: `digits` significant digits (printf %.*g; 9 keeps a float's digits).
+inline std::string message_number(double v, int digits = 9) {
+  char b[40];
+  std::snprintf(b, sizeof b, "%.*g", digits, v);
+  return b;
+}
+
 /// The reason of a fixed-step run (RK4, the legacy loop) that ends because a step left a
 /// model's range (OutOfModelRange): a fixed step cannot be retried smaller.
 /// "METHOD: the step from t = T s left a model's range: WHY".

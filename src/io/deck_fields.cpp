@@ -10,10 +10,10 @@
 //     depends on that choice is rejected as ambiguous; otherwise both readings agree.
 #include <cctype>
 #include <charconv>
-#include <cstdio>
 #include <string>
 #include <string_view>
 
+#include "balsim/error.hpp"
 #include "balsim/io/deck.hpp"
 
 namespace balsim {
@@ -26,12 +26,6 @@ struct Parsed {
 };
 
 Parsed fail(std::string why) { return {false, 0.0, std::move(why)}; }
-
-std::string show(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.10g", v);
-  return buf;
-}
 
 bool is_digit(char c) { return c >= '0' && c <= '9'; }
 
@@ -128,8 +122,8 @@ DeckField decode(std::string_view text, bool real, Parse parse) {
     const Parsed z = parse(zeros);
     if (!z.ok || z.value != a.value) {
       f.error = "has ambiguous embedded/trailing blanks: read as zeros (IBM FORTRAN IV) it is " +
-                (z.ok ? show(z.value) : std::string("not a number")) +
-                ", with blanks ignored it is " + show(a.value) +
+                (z.ok ? message_number(z.value, 10) : std::string("not a number")) +
+                ", with blanks ignored it is " + message_number(a.value, 10) +
                 "; right-justify the number" + (real ? " or write its decimal point" : "");
       return f;
     }

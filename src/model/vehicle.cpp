@@ -4,7 +4,6 @@
 // "aerodynamics.mach_table.rows[3]", "motors[0].thrust[2]". The YAML loader maps these
 // paths back to a line and column; for a Vehicle built in code they are the whole message.
 #include <cmath>
-#include <cstdio>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -15,26 +14,21 @@
 namespace balsim {
 namespace {
 
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.9g", v);
-  return buf;
-}
 double deg(double rad) { return rad * (180.0 / std::numbers::pi); }
 
 [[noreturn]] void fail(const std::string& key, const std::string& problem) {
   throw InputError(key, problem);
 }
 void finite(const std::string& key, double v) {
-  if (!std::isfinite(v)) fail(key, "got " + num(v) + "; expected a finite number");
+  if (!std::isfinite(v)) fail(key, "got " + message_number(v) + "; expected a finite number");
 }
 void positive(const std::string& key, double v, const char* what) {
   finite(key, v);
-  if (!(v > 0)) fail(key, "got " + num(v) + "; expected " + what + " > 0");
+  if (!(v > 0)) fail(key, "got " + message_number(v) + "; expected " + what + " > 0");
 }
 void non_negative(const std::string& key, double v, const char* what) {
   finite(key, v);
-  if (!(v >= 0)) fail(key, "got " + num(v) + "; expected " + what + " >= 0");
+  if (!(v >= 0)) fail(key, "got " + message_number(v) + "; expected " + what + " >= 0");
 }
 void cylindrical(const std::string& key, const Cylindrical& c) {
   finite(key + ".x_m", c.x_m);
@@ -50,8 +44,8 @@ void table_rows(const std::string& rows_key, const std::vector<double>& x,
     finite(key, x[i]);
     for (const auto* y : ys) finite(key, (*y)[i]);
     if (i > 0 && !(x[i] > x[i - 1]))
-      fail(key, std::string(xname) + " " + num(x[i]) + " does not exceed the previous row's " +
-                    num(x[i - 1]) + "; expected strictly increasing " + xname + " values");
+      fail(key, std::string(xname) + " " + message_number(x[i]) + " does not exceed the previous row's " +
+                    message_number(x[i - 1]) + "; expected strictly increasing " + xname + " values");
   }
 }
 
@@ -75,10 +69,10 @@ void check_aero(const AeroSpec& a) {
   std::vector<const std::vector<double>*> ys{&a.cd, &a.cn_alpha, &a.xcp_m};
   if (!a.cn_beta.empty()) ys.push_back(&a.cn_beta);
   table_rows(t + ".rows", a.mach, ys, "mach");
-  if (a.mach[0] < 0) fail(t + ".rows[0]", "mach " + num(a.mach[0]) + "; expected >= 0");
+  if (a.mach[0] < 0) fail(t + ".rows[0]", "mach " + message_number(a.mach[0]) + "; expected >= 0");
   for (std::size_t i = 0; i < n; ++i)
     if (a.cd[i] < 0)
-      fail(indexed_key(t + ".rows", i), "cd " + num(a.cd[i]) + "; expected a drag coefficient >= 0");
+      fail(indexed_key(t + ".rows", i), "cd " + message_number(a.cd[i]) + "; expected a drag coefficient >= 0");
   non_negative("aerodynamics.fxcd", a.fxcd, "a factor");
   non_negative("aerodynamics.fxcn", a.fxcn, "a factor");
   finite("aerodynamics.dxcp_m", a.dxcp_m);
@@ -114,11 +108,11 @@ void check_motor(const MotorType& m, std::size_t i, const std::vector<MotorType>
                             " rows; expected at least 2 [t_s, thrust_N] rows");
   table_rows(k + ".thrust", th.x, {&th.y}, "time");
   if (th.x[0] != 0.0)
-    fail(k + ".thrust[0]", "starts at t = " + num(th.x[0]) +
+    fail(k + ".thrust[0]", "starts at t = " + message_number(th.x[0]) +
                                " s; expected a thrust table starting at t = 0 (ignition)");
   for (std::size_t j = 0; j < th.y.size(); ++j)
     if (th.y[j] < 0)
-      fail(indexed_key(k + ".thrust", j), "thrust " + num(th.y[j]) + " N; expected thrust >= 0");
+      fail(indexed_key(k + ".thrust", j), "thrust " + message_number(th.y[j]) + " N; expected thrust >= 0");
 }
 
 void check_stage(const Stage& s, std::size_t i, std::size_t n_motor_types) {
@@ -193,7 +187,7 @@ void validate(const Vehicle& v) {
   finite("launch.elevation_deg", l.theta0_rad);
   if (std::abs(l.theta0_rad) > std::numbers::pi / 2)
     fail("launch.elevation_deg",
-         "got " + num(deg(l.theta0_rad)) + " deg; expected an elevation within [-90, 90] deg");
+         "got " + message_number(deg(l.theta0_rad)) + " deg; expected an elevation within [-90, 90] deg");
   finite("launch.azimuth_deg", l.psi0_rad);
   finite("launch.roll_deg", l.phi0_rad);
   finite("launch.p_dps", l.p0_radps);

@@ -8,19 +8,12 @@
 
 #include <array>
 #include <cmath>
-#include <cstdio>
 #include <stdexcept>
 #include <string>
 
 namespace balsim {
 
 namespace {
-
-std::string fmt_m(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
 
 // ---------------------------------------------------------------- US 1976 ---------
 
@@ -75,7 +68,7 @@ const std::array<Layer, kLayers>& layers() {
 
 void check_us1976_range(double h) {
   if (!(h >= us1976::kMinAltitude_m && h <= us1976::kMaxAltitude_m))
-    throw OutOfModelRange("US1976 atmosphere: geometric altitude " + fmt_m(h) +
+    throw OutOfModelRange("US1976 atmosphere: geometric altitude " + message_number(h, 6) +
                             " m is outside the model's range [-5000, 86000] m");
 }
 
@@ -109,14 +102,14 @@ constexpr double kLegacyZeroT_m =
 /// R²; dp/dh = 5.255·p·(dT/dh)/T).
 std::array<double, 2> legacy_tp(double h, std::array<double, 2>* slope = nullptr) {
   if (!(h >= legacy1962::kMinAltitude_m))
-    throw OutOfModelRange("Legacy1962 atmosphere: altitude " + fmt_m(h) +
+    throw OutOfModelRange("Legacy1962 atmosphere: altitude " + message_number(h, 6) +
                             " m is below the valid range (>= -5000 m)");
   const double R = legacy1962::kRE_m / (h + legacy1962::kRE_m);            // (2.9,5)
   const double T = legacy1962::kT0_K - legacy1962::kLapse_Kpm * h * R;     // (2.9,1)
   if (!(T > 0.0) || h >= kLegacyZeroT_m)
-    throw OutOfModelRange("Legacy1962 atmosphere: at altitude " + fmt_m(h) +
-                            " m the troposphere formula (2.9,1) gives T = " + fmt_m(T) +
-                            " K; the model needs T > 0, i.e. h < " + fmt_m(kLegacyZeroT_m) +
+    throw OutOfModelRange("Legacy1962 atmosphere: at altitude " + message_number(h, 6) +
+                            " m the troposphere formula (2.9,1) gives T = " + message_number(T, 6) +
+                            " K; the model needs T > 0, i.e. h < " + message_number(kLegacyZeroT_m, 6) +
                             " m");
   const double p = legacy1962::kP0_Pa * std::pow(T / legacy1962::kT0_K,
                                                  legacy1962::kExponent);   // (2.9,2)
@@ -141,16 +134,16 @@ void check_deviations(const AtmosphereSpec& s) {
                        "altitude is not a finite number");
     if (i > 0 && !(s.dev_alt_m[i] > s.dev_alt_m[i - 1]))
       throw InputError(row,
-                       "altitudes must be strictly increasing (got " + fmt_m(s.dev_alt_m[i]) +
-                           " after " + fmt_m(s.dev_alt_m[i - 1]) + ")");
+                       "altitudes must be strictly increasing (got " + message_number(s.dev_alt_m[i], 6) +
+                           " after " + message_number(s.dev_alt_m[i - 1], 6) + ")");
     if (!std::isfinite(s.dev_temperature_pct[i]) || !(s.dev_temperature_pct[i] > -100.0))
       throw InputError(row,
                        "dT_pct must be a finite percentage > -100 (got " +
-                           fmt_m(s.dev_temperature_pct[i]) + ")");
+                           message_number(s.dev_temperature_pct[i], 6) + ")");
     if (!std::isfinite(s.dev_pressure_pct[i]) || !(s.dev_pressure_pct[i] > -100.0))
       throw InputError(row,
                        "dp_pct must be a finite percentage > -100 (got " +
-                           fmt_m(s.dev_pressure_pct[i]) + ")");
+                           message_number(s.dev_pressure_pct[i], 6) + ")");
   }
 }
 

@@ -5,19 +5,12 @@
 #include "balsim/physics/table.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <stdexcept>
 #include <string>
 
 namespace balsim {
 
 namespace {
-
-std::string num(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.9g", v);
-  return buf;
-}
 
 void check(const WindSpec& s) {
   const std::size_t n = s.alt_m.size();
@@ -32,8 +25,8 @@ void check(const WindSpec& s) {
       throw InputError(row, "altitude is not a finite number");
     if (i > 0 && !(s.alt_m[i] > s.alt_m[i - 1]))
       throw InputError(row, "altitudes must be strictly increasing (got " +
-                                               num(s.alt_m[i]) + " after " +
-                                               num(s.alt_m[i - 1]) + ")");
+                                               message_number(s.alt_m[i]) + " after " +
+                                               message_number(s.alt_m[i - 1]) + ")");
     if (!std::isfinite(s.w1_mps[i]))
       throw InputError(row, "w1_mps is not a finite number");
     if (!std::isfinite(s.w2_mps[i]))
@@ -65,7 +58,7 @@ Wind::Wind(const WindSpec& spec)
 
 Eigen::Vector3d Wind::at_I(double h) const {
   if (!std::isfinite(h))
-    throw std::domain_error("wind: altitude " + num(h) + " m is not a finite number");
+    throw std::domain_error("wind: altitude " + message_number(h) + " m is not a finite number");
   if (calm_) return Eigen::Vector3d::Zero();
   // §2.8: linear in altitude, ends held (Extrapolation::Clamp).
   return {interpolate(alt_m_, w1_, h), interpolate(alt_m_, w2_, h),
@@ -74,7 +67,7 @@ Eigen::Vector3d Wind::at_I(double h) const {
 
 Eigen::Vector3d Wind::slope_I(double h) const {
   if (!std::isfinite(h))
-    throw std::domain_error("wind: altitude " + num(h) + " m is not a finite number");
+    throw std::domain_error("wind: altitude " + message_number(h) + " m is not a finite number");
   if (calm_ || alt_m_.size() < 2 || h < alt_m_.front() || h >= alt_m_.back()) return Eigen::Vector3d::Zero();
   return {interpolate_slope(alt_m_, w1_, h), interpolate_slope(alt_m_, w2_, h),
           interpolate_slope(alt_m_, w3_, h)};
