@@ -28,10 +28,12 @@ add_library(balsim_core STATIC ${BALSIM_SOURCES})
 target_include_directories(balsim_core PUBLIC ${CMAKE_SOURCE_DIR}/include)
 target_link_libraries(balsim_core PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json fmt::fmt
                       PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial)
-target_compile_definitions(balsim_core PUBLIC BALSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 add_executable(balsim ${BALSIM_CLI_SOURCES})
 target_link_libraries(balsim PRIVATE balsim_core CLI11::CLI11)
+# The source tree (plotting scripts, shipped vehicles) for the CLI, tests and benchmarks only: the
+# library itself carries no build path.
+target_compile_definitions(balsim PRIVATE BALSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 enable_testing()
 add_subdirectory(tests)

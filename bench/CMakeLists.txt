@@ -5,3 +5,4 @@
 #   build/bench/bench_balsim --one-flight=robot9:1e-10   one flight + stats (for callgrind)
 add_executable(bench_balsim bench_balsim.cpp)
 target_link_libraries(bench_balsim PRIVATE balsim_core benchmark::benchmark)
+target_compile_definitions(bench_balsim PRIVATE BALSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

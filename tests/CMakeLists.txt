@@ -4,7 +4,7 @@ foreach(src ${BALSIM_TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE balsim_core Boost::unit_test_framework)
-  target_compile_definitions(${name} PRIVATE BOOST_TEST_DYN_LINK BALSIM_BINARY="$<TARGET_FILE:balsim>")
+  target_compile_definitions(${name} PRIVATE BOOST_TEST_DYN_LINK BALSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}" BALSIM_BINARY="$<TARGET_FILE:balsim>")
   add_test(NAME ${name} COMMAND ${name} --log_level=test_suite --report_level=short
            WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(${name} PROPERTIES LABELS unit TIMEOUT 300)
