@@ -8,11 +8,14 @@
 #include "balsim/cli/commands.hpp"
 #include "balsim/error.hpp"
 #include "balsim/io/output.hpp"
+#include "balsim/io/output_set.hpp"
+#include "balsim/io/run_limits.hpp"
 #include "balsim/io/tables.hpp"
 #include "balsim/io/vehicle_loader.hpp"
 #include "balsim/sim/error_estimate.hpp"
 #include "balsim/sim/cases.hpp"
 #include "balsim/sim/simulation.hpp"
+#include "run_checks.hpp"
 
 namespace balsim::cli {
 
@@ -43,11 +46,14 @@ void add_run_options(CLI::App& cmd, RunArgs& a) {
       ->check(CLI::IsMember({"cvode", "rk4", "legacy"}));
   cmd.add_option("--method", a.method, "CVODE method: adams (fixed-point, default) | bdf (dense linear solver)")
       ->check(CLI::IsMember({"adams", "bdf"}));
-  cmd.add_option("--rtol", a.rtol, "CVODE relative tolerance (default 1e-10)")->check(CLI::PositiveNumber);
-  cmd.add_option("--atol", a.atol, "CVODE absolute tolerance, SI units, every component (default 1e-8)")
-      ->check(CLI::PositiveNumber);
-  cmd.add_option("--max-steps", a.max_steps, "CVODE: most steps between two output times (default 2000000)")
-      ->check(CLI::PositiveNumber);
+  // Upper bounds: balsim/io/run_limits.hpp (beyond them CVODE's first step leaves every model).
+  cmd.add_option("--rtol", a.rtol, "CVODE relative tolerance (default 1e-10, at most 0.1)")
+      ->check(CLI::PositiveNumber & CLI::Range(0.0, kMaxRtol));
+  cmd.add_option("--atol", a.atol, "CVODE absolute tolerance, SI units, every component (default 1e-8, at most 1)")
+      ->check(CLI::PositiveNumber & CLI::Range(0.0, kMaxAtol));
+  cmd.add_option("--max-steps", a.max_steps,
+                 "CVODE: most steps between two output times (default 2000000, at most 1000000000)")
+      ->check(CLI::Range(1L, kMaxCvodeSteps));
   cmd.add_option("--dt-burn", a.dt_burn, "rk4 step while any motor burns [s] (DEL2; default from the vehicle file)")
       ->check(CLI::PositiveNumber);
   cmd.add_option("--dt-coast", a.dt_coast, "rk4 step otherwise [s] (DEL1; default from the vehicle file)")
@@ -95,6 +101,32 @@ void apply_overrides(const RunArgs& a, Vehicle& v) {
   if (a.dt_coast) v.sim.dt_coast_s = *a.dt_coast;
 }
 
+/// The vehicle-file keys the command line replaces (for messages about their values).
+OptionKeys option_keys(const RunArgs& a) {
+  OptionKeys k;
+  if (a.t_stop) k["simulation.t_stop_s"] = "--t-stop";
+  if (a.sample_dt) k["simulation.sample_dt_s"] = "--sample-dt";
+  if (a.dt_burn) k["simulation.dt_burn_s"] = "--dt-burn";
+  if (a.dt_coast) k["simulation.dt_coast_s"] = "--dt-coast";
+  if (!a.formulation.empty()) k["simulation.formulation"] = "--formulation";
+  return k;
+}
+
+/// simulate(), with a model-range error that escapes it (it should not: the integrators end
+/// such a run themselves) turned into a solver failure at the launch state: exit 3, reported.
+FlightResult simulate_or_fail(const SixDof& sys, const RunOptions& opt) {
+  try {
+    return simulate(sys, opt);
+  } catch (const std::domain_error& e) {
+    FlightResult r;
+    r.summary.status = "solver_failure";
+    r.summary.message = std::string("a model's range was left and the integrator did not recover: ") + e.what();
+    r.y_final = sys.initial_state();
+    r.integration.t_final = 0.0;  // flights start at t = 0
+    return r;
+  }
+}
+
 /// How one case of a run is written and reported.
 struct CaseOutput {
   std::string case_name;  ///< "" for the one case of a file without cases
@@ -104,8 +136,9 @@ struct CaseOutput {
 
 /// Flies one case (command-line overrides applied) and writes its files to `dir`; returns the
 /// exit status (0 or 3) and the flight's summary.
-int run_case(const RunArgs& a, const Vehicle& v, const fs::path& dir, const CaseOutput& out,
+int run_case(const RunArgs& a, const Vehicle& v, OutputSet& files, const fs::path& sub, const CaseOutput& out,
              FlightSummary& summary_out) {
+  const fs::path dir = files.dir() / sub;
   const SixDof sys(v);  // validates
 
   RunOptions opt;
@@ -124,7 +157,11 @@ int run_case(const RunArgs& a, const Vehicle& v, const fs::path& dir, const Case
   opt.rk4.align = !a.no_align;
   opt.sample_dt = v.sim.sample_dt_s;
 
-  const FlightResult r = simulate(sys, opt);
+  FlightResult r = simulate_or_fail(sys, opt);
+  if (const std::string bad = non_finite_summary_value(r.summary); !bad.empty() && r.summary.status != "solver_failure") {
+    r.summary.status = "solver_failure";  // never exit 0 with a non-finite result
+    r.summary.message = "the flight's " + bad + " is not a finite number (a model input far outside its range?)";
+  }
 
   nlohmann::json j = summary_json(v, r);
   nlohmann::json settings = {{"integrator", integrator_name(opt.integrator)},
@@ -161,10 +198,10 @@ int run_case(const RunArgs& a, const Vehicle& v, const fs::path& dir, const Case
     j["failure"] = {{"t_s", r.integration.t_final}, {"reason", r.summary.message}, {"last_good_state", state}};
   }
   if (!out.case_name.empty()) j["case"] = out.case_name;
-  write_file_atomic(dir / "trajectory.csv", trajectory_csv(r));
-  write_file_atomic(dir / "events.csv", events_csv(r));
-  write_file_atomic(dir / "summary.json", j.dump(2) + "\n");
-  if (out.tables > 0) write_file_atomic(dir / "tables.txt", tables_text(sys, r, out.tables, out.units, out.case_name));
+  files.write(sub / "trajectory.csv", trajectory_csv(r));
+  files.write(sub / "events.csv", events_csv(r));
+  files.write(sub / "summary.json", j.dump(2) + "\n");
+  if (out.tables > 0 && !r.rows.empty()) files.write(sub / "tables.txt", tables_text(sys, r, out.tables, out.units, out.case_name));
   summary_out = r.summary;
 
   if (r.summary.status == "solver_failure") {
@@ -195,14 +232,10 @@ int cmd_run(const RunArgs& a) {
   if (a.error_estimate && a.integrator == "legacy")  // checked before anything flies or is written
     throw InputError("--error-estimate", "not available for the legacy integrator (use cvode or rk4)");
   CaseSet set = load_cases(a.vehicle);
+  const OptionKeys options = option_keys(a);
   for (RunCase& c : set.cases) {
     apply_overrides(a, c.vehicle);
-    try {
-      const SixDof check(c.vehicle);
-    } catch (const InputError& e) {
-      if (!set.named || !e.file().empty()) throw;
-      throw InputError("case '" + c.name + "' (" + c.origin + ")", e.what());
-    }
+    check_case(c, set.named, options);
   }
   CaseOutput out;
   out.tables = a.tables >= 0 ? a.tables : set.deck_ncout ? ncout_tables(*set.deck_ncout) : 0;
@@ -210,15 +243,18 @@ int cmd_run(const RunArgs& a) {
               : set.deck_ncout ? ncout_units(*set.deck_ncout)
                                : UnitSystem::Metric;
   const fs::path root = a.output_dir.empty() ? fs::path("out") / fs::path(a.vehicle).stem() : fs::path(a.output_dir);
+  install_cleanup_handlers();
+  OutputSet files(root);  // the whole run's files appear together (balsim/io/output_set.hpp)
   std::vector<CaseOutcome> outcomes;
   int status = 0;
   for (const RunCase& c : set.cases) {
     out.case_name = set.named ? c.name : "";
     FlightSummary s;
-    status = std::max(status, run_case(a, c.vehicle, set.named ? root / c.name : root, out, s));
+    status = std::max(status, run_case(a, c.vehicle, files, set.named ? fs::path(c.name) : fs::path(), out, s));
     outcomes.push_back({c.name, s});
   }
-  write_file_atomic(root / "cases.csv", cases_csv(outcomes));
+  files.write("cases.csv", cases_csv(outcomes));
+  files.commit();
   if (!a.quiet && set.named)
     std::cout << "\n" << outab_text(outcomes, out.units) << "  wrote " << (root / "cases.csv").string() << "\n";
   return status;

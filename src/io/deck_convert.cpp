@@ -7,6 +7,7 @@
 
 #include "balsim/error.hpp"
 #include "balsim/io/deck.hpp"
+#include "balsim/io/run_limits.hpp"
 
 namespace balsim {
 namespace {
@@ -172,10 +173,10 @@ Vehicle deck_to_vehicle(const Deck& d) {
 
   try {
     validate(v);
-  } catch (const InputError& e) {
-    std::string what = e.what();
-    if (!e.key().empty() && what.rfind(e.key() + ": ", 0) == 0) what.erase(0, e.key().size() + 2);
-    throw InputError(d.source, 0, 0, e.key(), "deck converted to SI: " + what);
+    check_run_limits(v.sim);
+  } catch (const InputError& e) {  // at the card and columns of the deck variable
+    if (!e.file().empty()) throw;
+    throw deck_source_map(d).locate(e);
   }
   return v;
 }

@@ -10,6 +10,7 @@
 
 #include "balsim/error.hpp"
 #include "balsim/io/deck.hpp"
+#include "balsim/io/vehicle_loader.hpp"
 
 namespace balsim {
 namespace {
@@ -53,7 +54,7 @@ class CardReader {
     const std::string text = card_.substr(col - 1, kRealWidth);
     const DeckField f = decode_f_field(text, kRealDecimals);
     if (!f.ok) bad_field(col, kRealWidth, key, text, f.error, "an F10.2 real");
-    deck_.where[key] = {number_, col};
+    deck_.where[key] = {number_, col, kRealWidth};
     return f.value;
   }
 
@@ -62,7 +63,7 @@ class CardReader {
     const std::string text = card_.substr(col - 1, kIntWidth);
     const DeckField f = decode_i_field(text);
     if (!f.ok) bad_field(col, kIntWidth, key, text, f.error, "an I2 integer (right-justified)");
-    deck_.where[key] = {number_, col};
+    deck_.where[key] = {number_, col, kIntWidth};
     last_blank_ = f.blank;
     return static_cast<int>(f.value);
   }
@@ -252,11 +253,7 @@ Deck parse_deck(const std::string& text, const std::string& source_name) {
 }
 
 Deck read_deck(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, 0, "", "cannot open the deck file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_deck(text.str(), path);
+  return parse_deck(read_input_file(path, "a card-image deck"), path);
 }
 
 }  // namespace balsim

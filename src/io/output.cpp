@@ -1,4 +1,5 @@
 #include "balsim/io/output.hpp"
+#include "balsim/io/output_set.hpp"
 
 #include <fmt/format.h>
 
@@ -16,6 +17,11 @@ namespace fs = std::filesystem;
 void write_file_atomic(const fs::path& path, const std::string& content) {
   if (path.has_parent_path()) fs::create_directories(path.parent_path());
   const fs::path tmp = path.string() + ".tmp." + std::to_string(::getpid());
+  register_temporary(tmp.string());  // deleted on SIGINT/SIGTERM (install_cleanup_handlers)
+  struct Unregister {
+    std::string p;
+    ~Unregister() { unregister_temporary(p); }
+  } unregister{tmp.string()};
   {
     std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
     if (!f) throw std::runtime_error("cannot open " + tmp.string() + " for writing");

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cctype>
 #include <stdexcept>
+#include <unordered_set>
 #include <utility>
 #include <vector>
 
@@ -34,16 +35,19 @@ using Entries = std::vector<std::pair<YAML::Node, YAML::Node>>;
   throw InputError(file, m.line + 1, m.column + 1, key, problem);
 }
 
-/// Largest 0-based line of any node (key or value) in the subtree.
-int last_line(const YAML::Node& n) {
-  int m = n.Mark().is_null() ? -1 : n.Mark().line;
-  if (n.IsMap()) {
-    for (auto it = n.begin(); it != n.end(); ++it)
-      m = std::max({m, last_line(it->first), last_line(it->second)});
-  } else if (n.IsSequence()) {
-    for (auto it = n.begin(); it != n.end(); ++it) m = std::max(m, last_line(*it));
+/// 1-based last line of cases[index]: the line before the next entry, or before the next
+/// top-level key after `cases`, or the file's last line. Text positions, not a walk of the
+/// entry's nodes (a walk would expand YAML aliases: exponential in their nesting).
+int entry_last_line(const YAML::Node& doc, const YAML::Node& list, std::size_t index, const std::string& text) {
+  if (index + 1 < list.size() && !list[index + 1].Mark().is_null()) return list[index + 1].Mark().line;
+  const int entry_line = list[index].Mark().is_null() ? 0 : list[index].Mark().line;
+  int next = -1;
+  for (auto it = doc.begin(); it != doc.end(); ++it) {
+    const int l = it->first.Mark().is_null() ? -1 : it->first.Mark().line;
+    if (l > entry_line && (next < 0 || l < next)) next = l;
   }
-  return m;
+  if (next >= 0) return next;  // 0-based line of that key = 1-based line before it
+  return static_cast<int>(std::count(text.begin(), text.end(), '\n')) + 1;
 }
 
 /// The entries of an override mapping, in file order: scalar keys, no duplicates, no empty
@@ -51,13 +55,13 @@ int last_line(const YAML::Node& n) {
 Entries override_entries(const std::string& file, const YAML::Node& map, const std::string& path,
                          const std::string& skip = "") {
   Entries out;
+  std::unordered_set<std::string> seen;  // linear duplicate check
   for (auto it = map.begin(); it != map.end(); ++it) {
     const YAML::Node k = it->first;
     if (!k.IsScalar()) fail_at(file, k.Mark(), path, "a key is not a name; expected a name");
     const std::string key = path + "." + k.Scalar();
     if (k.Scalar() == skip) continue;
-    for (const auto& e : out)
-      if (e.first.Scalar() == k.Scalar()) fail_at(file, k.Mark(), key, "duplicate key; expected each key once");
+    if (!seen.insert(k.Scalar()).second) fail_at(file, k.Mark(), key, "duplicate key; expected each key once");
     if (it->second.IsNull())
       fail_at(file, k.Mark(), key,
               "has no value; expected a value to replace the base file's (a case cannot remove a key)");
@@ -116,30 +120,15 @@ void check_case_name(const std::string& file, const YAML::Node& name_node, const
             "and not 'cases.csv'");
 }
 
-/// The problem part of an InputError's message (without "file:line:col: " and "key: ").
-std::string problem_of(const InputError& e) {
-  std::string s = e.what();
-  if (!e.file().empty()) {
-    std::string prefix = e.file();
-    if (e.line() > 0) prefix += ":" + std::to_string(e.line()) + ":" + std::to_string(e.column());
-    prefix += ": ";
-    if (s.rfind(prefix, 0) == 0) s.erase(0, prefix.size());
-  }
-  if (!e.key().empty() && s.rfind(e.key() + ": ", 0) == 0) s.erase(0, e.key().size() + 2);
-  return s;
-}
 
-}  // namespace
-
-Vehicle parse_vehicle_case(const std::string& text, const std::string& source_name,
-                           const std::string& base_dir, std::size_t index) {
-  const YAML::Node doc = load_yaml_document(text, source_name);
-  // The base file on its own: its own errors are reported as they are, and it gives the list.
-  const VehicleFile base = parse_vehicle_document(doc, source_name, base_dir);
+/// Case `index` of the parsed document `doc`, whose base file is `base`.
+VehicleFile case_of(const YAML::Node& doc, const VehicleFile& base, const std::string& text,
+                    const std::string& source_name, const std::string& base_dir, std::size_t index) {
   if (index >= base.cases.size())
     throw std::out_of_range("parse_vehicle_case: the file has " + std::to_string(base.cases.size()) +
                             " case(s), not " + std::to_string(index + 1));
-  const YAML::Node entry = doc["cases"][index];
+  const YAML::Node list = doc["cases"];
+  const YAML::Node entry = list[index];
   const std::string where = "cases[" + std::to_string(index) + "]";
   const std::string& case_name = base.cases[index].name;
   check_case_name(source_name, entry["name"], where + ".name");
@@ -160,28 +149,42 @@ Vehicle parse_vehicle_case(const std::string& text, const std::string& source_na
   // Merge: the path given to merge() is only used in messages of nested override checks.
   const YAML::Node merged = merge(source_name, doc, over, where, "cases");
 
+  CaseScope scope;
+  scope.where = where;
+  scope.name = case_name;
+  scope.first_line = entry.Mark().is_null() ? 0 : entry.Mark().line + 1;
+  scope.first_column = entry.Mark().is_null() ? 0 : entry.Mark().column + 1;
+  scope.last_line = entry_last_line(doc, list, index, text);
+  SourceMap scoped(source_name);
+  scoped.set_case(scope);
   try {
-    return parse_vehicle_document(merged, source_name, base_dir).vehicle;
+    VehicleFile out = parse_vehicle_document(merged, source_name, base_dir);
+    out.where.set_case(scope);
+    return out;
   } catch (const InputError& e) {
-    const int first = entry.Mark().is_null() ? 0 : entry.Mark().line + 1;
-    const int last = last_line(entry) + 1;
-    const std::string problem = problem_of(e);
-    const std::string note = " (case '" + case_name + "')";
-    if (e.file() != source_name || e.line() <= 0) {
-      if (e.file() == source_name || e.file().empty())  // not located: point at the case
-        throw InputError(source_name, first, entry.Mark().is_null() ? 0 : entry.Mark().column + 1,
-                         e.key().empty() ? where : where + ": " + e.key(), problem + note);
-      throw InputError(e.file(), e.line(), e.column(), e.key(),  // inside a thrust file
-                       problem + " (with the overrides of case '" + case_name + "', " + where + " at line " +
-                           std::to_string(first) + ")");
-    }
-    if (e.line() >= first && e.line() <= last)  // at a key the case gives
-      throw InputError(e.file(), e.line(), e.column(), e.key().empty() ? where : where + "." + e.key(),
-                       problem + note);
-    throw InputError(e.file(), e.line(), e.column(), e.key(),  // a base key, in combination with the case
-                     problem + " (with the overrides of case '" + case_name + "', " + where + " at line " +
-                         std::to_string(first) + ")");
+    throw scoped.in_case(e);
   }
+}
+
+}  // namespace
+
+Vehicle parse_vehicle_case(const std::string& text, const std::string& source_name,
+                           const std::string& base_dir, std::size_t index) {
+  const YAML::Node doc = load_yaml_document(text, source_name);
+  // The base file on its own: its own errors are reported as they are, and it gives the list.
+  const VehicleFile base = parse_vehicle_document(doc, source_name, base_dir);
+  return case_of(doc, base, text, source_name, base_dir, index).vehicle;
+}
+
+std::vector<VehicleFile> parse_vehicle_cases(const std::string& text, const std::string& source_name,
+                                             const std::string& base_dir, VehicleFile& base) {
+  const YAML::Node doc = load_yaml_document(text, source_name);
+  base = parse_vehicle_document(doc, source_name, base_dir);
+  std::vector<VehicleFile> out;
+  out.reserve(base.cases.size());
+  for (std::size_t i = 0; i < base.cases.size(); ++i)
+    out.push_back(case_of(doc, base, text, source_name, base_dir, i));
+  return out;
 }
 
 }  // namespace balsim

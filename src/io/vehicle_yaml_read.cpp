@@ -4,7 +4,9 @@
 #include <fstream>
 #include <numbers>
 #include <sstream>
+#include <unordered_set>
 
+#include "balsim/io/run_limits.hpp"
 #include "balsim/io/vehicle_yaml.hpp"
 #include "vehicle_yaml_sections.hpp"
 #include "yaml_reader.hpp"
@@ -177,13 +179,14 @@ std::vector<CaseSpec> read_cases(MapReader& top) {
   if (!top.has("cases")) return out;
   const YAML::Node n = top.value("cases");
   if (!n.IsSequence()) top.fail("cases", "expected a list of {name: ..., <overrides>}");
+  std::unordered_set<std::string> names;  // linear in the number of cases
   for (std::size_t i = 0; i < n.size(); ++i) {
     const std::string p = "cases[" + std::to_string(i) + "]";
     MapReader c = MapReader::any_keys(top.ctx(), n[i], n[i].Mark(), p, p);
     CaseSpec cs;
     cs.name = c.string("name", std::nullopt);
-    for (const auto& prev : out)
-      if (prev.name == cs.name) c.fail("name", "case '" + cs.name + "' given twice; expected unique names");
+    if (!names.insert(cs.name).second)
+      c.fail("name", "case '" + cs.name + "' given twice; expected unique names");
     YAML::Node rest(YAML::NodeType::Map);
     for (const std::string& k : c.keys())
       if (k != "name") rest[k] = c.value(k);
@@ -197,12 +200,20 @@ std::vector<CaseSpec> read_cases(MapReader& top) {
 }  // namespace
 
 YAML::Node load_yaml_document(const std::string& text, const std::string& source_name) {
+  std::vector<YAML::Node> docs;
   try {
-    return YAML::Load(text);
+    docs = YAML::LoadAll(text);
   } catch (const YAML::Exception& e) {
     throw InputError(source_name, e.mark.line + 1, e.mark.column + 1, "",
                      "YAML syntax error: " + e.msg);
   }
+  if (docs.size() > 1) {  // a second document would be silently ignored: refuse it
+    const YAML::Mark m = docs[1].Mark();
+    throw InputError(source_name, m.is_null() ? 0 : m.line + 1, m.is_null() ? 0 : m.column + 1, "",
+                     "the file holds " + std::to_string(docs.size()) +
+                         " YAML documents (separated by '---'); expected one vehicle document");
+  }
+  return docs.empty() ? YAML::Node() : docs.front();
 }
 
 VehicleFile parse_vehicle_file(const std::string& text, const std::string& source_name,
@@ -237,10 +248,12 @@ VehicleFile parse_vehicle_document(const YAML::Node& root, const std::string& so
   out.cases = read_cases(top);
   try {
     validate(v);
+    check_run_limits(v.sim);
   } catch (const InputError& e) {
     if (!e.file().empty()) throw;
     ctx.relocate(e);
   }
+  out.where = ctx.source_map();
   return out;
 }
 
@@ -249,12 +262,21 @@ Vehicle parse_vehicle_yaml(const std::string& text, const std::string& source_na
   return parse_vehicle_file(text, source_name, base_dir).vehicle;
 }
 
-VehicleFile load_vehicle_file(const std::string& path) {
+std::string read_input_file(const std::string& path, const std::string& what) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError(path, 0, 0, "", "is a directory; expected " + what);
   std::ifstream f(path, std::ios::binary);
-  if (!f) throw InputError(path, 0, 0, "", "cannot open vehicle file");
+  if (!f) throw InputError(path, 0, 0, "", "cannot open the file; expected " + what);
   std::ostringstream ss;
   ss << f.rdbuf();
-  return parse_vehicle_file(ss.str(), path, std::filesystem::path(path).parent_path().string());
+  if (f.bad()) throw InputError(path, 0, 0, "", "cannot read the file; expected " + what);
+  return ss.str();
+}
+
+VehicleFile load_vehicle_file(const std::string& path) {
+  return parse_vehicle_file(read_input_file(path, "a vehicle file"), path,
+                            std::filesystem::path(path).parent_path().string());
 }
 
 Vehicle load_vehicle_yaml(const std::string& path) { return load_vehicle_file(path).vehicle; }

@@ -19,26 +19,11 @@ void YamlContext::fail(const YAML::Mark& mark, const std::string& key,
 
 void YamlContext::record(const std::string& canonical, const YAML::Mark& mark,
                          const std::string& display) {
-  locs_[canonical] = Loc{mark, display};
+  if (mark.is_null()) map_.record(canonical, 0, 0, display);
+  else map_.record(canonical, mark.line + 1, mark.column + 1, display);
 }
 
-void YamlContext::relocate(const InputError& e) const {
-  // e.what() is "key: problem" (validate() gives no file); keep the problem part.
-  std::string problem = e.what();
-  if (!e.key().empty() && problem.rfind(e.key() + ": ", 0) == 0)
-    problem.erase(0, e.key().size() + 2);
-  std::string path = e.key();
-  std::string suffix;
-  while (!path.empty()) {
-    if (auto it = locs_.find(path); it != locs_.end())
-      fail(it->second.mark, it->second.display + suffix, problem);
-    const auto cut = path.find_last_of(".[");
-    if (cut == std::string::npos) break;
-    suffix = path.substr(cut) + suffix;
-    path.erase(cut);
-  }
-  fail(YAML::Mark::null_mark(), e.key(), problem);
-}
+void YamlContext::relocate(const InputError& e) const { throw map_.locate(e); }
 
 // ---- helpers -----------------------------------------------------------------------------
 
@@ -84,12 +69,22 @@ std::string join(const std::vector<std::string>& words) {
   return s;
 }
 
+std::string typed_as_string(const YAML::Node& n) {
+  const std::string& tag = n.Tag();
+  if (tag.empty() || tag == "?") return "";
+  if (tag == "!") return " (quoted)";
+  static const std::string core = "tag:yaml.org,2002:";
+  if (tag == core + "int" || tag == core + "float" || tag == core + "bool") return "";
+  if (tag.rfind(core, 0) == 0) return " (tagged !!" + tag.substr(core.size()) + ")";
+  return " (tagged " + tag + ")";
+}
+
 double scalar_number(const YamlContext& ctx, const YAML::Node& n, const std::string& key,
                      const std::string& what) {
   double v = 0;
-  if (!n.IsScalar() || n.Tag() == "!" || !parse_double(n.Scalar(), v))
-    ctx.fail(n.Mark(), key,
-             "got " + kind(n) + (n.Tag() == "!" ? " (quoted)" : "") + "; expected " + what);
+  const std::string typed = n.IsScalar() ? typed_as_string(n) : "";
+  if (!n.IsScalar() || !typed.empty() || !parse_double(n.Scalar(), v))
+    ctx.fail(n.Mark(), key, "got " + kind(n) + typed + "; expected " + what);
   if (!std::isfinite(v)) ctx.fail(n.Mark(), key, "got " + n.Scalar() + "; expected " + what +
                                                      " (a finite number, not NaN or infinity)");
   return v;
@@ -136,7 +131,7 @@ MapReader::MapReader(YamlContext& ctx, const YAML::Node& node, const YAML::Mark&
   for (auto it = node.begin(); it != node.end(); ++it) {
     const YAML::Node k = it->first;
     if (!k.IsScalar()) ctx.fail(k.Mark(), display_, "a key is " + kind(k) + "; expected a name");
-    if (find(k.Scalar()))
+    if (!index_.emplace(k.Scalar(), entries_.size()).second)
       ctx.fail(k.Mark(), join_path(display_, k.Scalar()), "duplicate key; expected each key once");
     entries_.push_back(Entry{k.Scalar(), k, it->second});
   }
@@ -162,9 +157,8 @@ MapReader MapReader::any_keys(YamlContext& ctx, const YAML::Node& node, const YA
 }
 
 const MapReader::Entry* MapReader::find(const std::string& key) const {
-  for (const Entry& e : entries_)
-    if (e.key == key) return &e;
-  return nullptr;
+  const auto it = index_.find(key);
+  return it == index_.end() ? nullptr : &entries_[it->second];
 }
 
 std::vector<std::string> MapReader::keys() const {
@@ -234,8 +228,9 @@ int MapReader::integer(const std::string& key, std::optional<int> dflt, const st
   }
   const Entry& e = present(key);
   int v = 0;
-  if (!e.value.IsScalar() || e.value.Tag() == "!" || !YAML::convert<int>::decode(e.value, v))
-    fail(key, "got " + kind(e.value) + "; expected " + what);
+  const std::string typed = e.value.IsScalar() ? typed_as_string(e.value) : "";
+  if (!e.value.IsScalar() || !typed.empty() || !YAML::convert<int>::decode(e.value, v))
+    fail(key, "got " + kind(e.value) + typed + "; expected " + what);
   return v;
 }
 
@@ -245,10 +240,11 @@ bool MapReader::boolean(const std::string& key, std::optional<bool> dflt) {
     return *dflt;
   }
   const Entry& e = present(key);
-  const std::string s = e.value.IsScalar() && e.value.Tag() != "!" ? e.value.Scalar() : "";
+  const std::string typed = e.value.IsScalar() ? typed_as_string(e.value) : "";
+  const std::string s = e.value.IsScalar() && typed.empty() ? e.value.Scalar() : "";
   if (s == "true" || s == "True" || s == "TRUE") return true;
   if (s == "false" || s == "False" || s == "FALSE") return false;
-  fail(key, "got " + kind(e.value) + "; expected true or false");
+  fail(key, "got " + kind(e.value) + typed + "; expected true or false");
 }
 
 std::string MapReader::string(const std::string& key, std::optional<std::string> dflt) {

@@ -9,19 +9,23 @@
 #include <yaml-cpp/yaml.h>
 
 #include <map>
+#include <unordered_map>
 #include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "balsim/error.hpp"
+#include "balsim/io/source_map.hpp"
 
 namespace balsim::detail {
 
 class YamlContext {
  public:
-  explicit YamlContext(std::string file) : file_(std::move(file)) {}
+  explicit YamlContext(std::string file) : file_(file), map_(std::move(file)) {}
   const std::string& file() const { return file_; }
+  /// Every key path read so far with its location (for errors raised after reading).
+  const SourceMap& source_map() const { return map_; }
 
   /// InputError at `mark` (0-based, as yaml-cpp gives it; reported 1-based).
   [[noreturn]] void fail(const YAML::Mark& mark, const std::string& key,
@@ -32,12 +36,8 @@ class YamlContext {
   [[noreturn]] void relocate(const InputError& e) const;
 
  private:
-  struct Loc {
-    YAML::Mark mark;
-    std::string display;
-  };
   std::string file_;
-  std::map<std::string, Loc> locs_;
+  SourceMap map_;
 };
 
 /// The closest of `candidates` to `word` by edit distance, or "" when none is close.
@@ -45,7 +45,12 @@ std::string closest(const std::string& word, const std::vector<std::string>& can
 /// "a, b, c"
 std::string join(const std::vector<std::string>& words);
 
-/// Reads one number scalar: not quoted, a number, finite.
+/// A scalar written to be read as a string: quoted ('10', "10") or tagged !!str (or any tag
+/// other than !!int, !!float, !!bool): never read as a number or boolean. Returns the note
+/// for messages (" (quoted)", " (tagged !!str)") or "" for a plain scalar.
+std::string typed_as_string(const YAML::Node& n);
+
+/// Reads one number scalar: not quoted or tagged as a string, a number, finite.
 double scalar_number(const YamlContext& ctx, const YAML::Node& n, const std::string& key,
                      const std::string& what);
 
@@ -112,6 +117,7 @@ class MapReader {
   YAML::Mark where_;
   std::string canon_, display_;
   std::vector<Entry> entries_;
+  std::unordered_map<std::string, std::size_t> index_;  ///< key → entries_ index (linear duplicate check)
 };
 
 /// Rows of `node` (table-level errors located at `where`, the key's mark); row i is

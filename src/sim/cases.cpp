@@ -25,7 +25,7 @@ CaseSet deck_cases(const Deck& deck) {
   set.deck_ncout = deck.ncout;
   if (deck.nfin <= 1) {
     Vehicle v = deck_to_vehicle(deck);
-    set.cases.push_back({v.name, "the deck as punched (NFIN = 1)", std::move(v)});
+    set.cases.push_back({v.name, "the deck as punched (NFIN = 1)", std::move(v), deck_source_map(deck)});
     return set;
   }
   set.named = true;
@@ -39,34 +39,33 @@ CaseSet deck_cases(const Deck& deck) {
     c.name = fmt::format("case{:0{}d}", k, width);
     c.origin = fmt::format("INPUS shot {}: THETO = {:g} deg", k, theto);
     c.vehicle = deck_to_vehicle(d);
+    c.where = deck_source_map(d);
     set.cases.push_back(std::move(c));
   }
   return set;
 }
 
 CaseSet yaml_cases(const std::string& text, const std::string& source_name, const std::string& base_dir) {
-  VehicleFile f = parse_vehicle_file(text, source_name, base_dir);
+  VehicleFile f;
+  std::vector<VehicleFile> cases = parse_vehicle_cases(text, source_name, base_dir, f);  // one parse
   CaseSet set;
   if (f.cases.empty()) {
     const std::string name = f.vehicle.name;
-    set.cases.push_back({name, "the base file (no cases)", std::move(f.vehicle)});
+    set.cases.push_back({name, "the base file (no cases)", std::move(f.vehicle), std::move(f.where)});
     return set;
   }
   set.named = true;
   for (std::size_t i = 0; i < f.cases.size(); ++i)
     set.cases.push_back({f.cases[i].name,
                          "cases[" + std::to_string(i) + "], line " + std::to_string(f.cases[i].line),
-                         parse_vehicle_case(text, source_name, base_dir, i)});
+                         std::move(cases[i].vehicle), std::move(cases[i].where)});
   return set;
 }
 
 CaseSet load_cases(const std::string& path) {
   if (is_deck_path(path)) return deck_cases(read_deck(path));
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw InputError(path, 0, 0, "", "cannot open vehicle file");
-  std::ostringstream ss;
-  ss << f.rdbuf();
-  return yaml_cases(ss.str(), path, std::filesystem::path(path).parent_path().string());
+  return yaml_cases(read_input_file(path, "a vehicle file"), path,
+                    std::filesystem::path(path).parent_path().string());
 }
 
 int ncout_tables(int ncout) {

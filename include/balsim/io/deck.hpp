@@ -14,6 +14,7 @@
 #include <string_view>
 #include <vector>
 
+#include "balsim/io/source_map.hpp"
 #include "balsim/model/vehicle.hpp"
 
 namespace balsim {
@@ -23,6 +24,7 @@ namespace balsim {
 struct DeckLocation {
   int card = 0;
   int column = 0;
+  int width = 0;  ///< columns of the field (10 for F10.2, 2 for I2)
 };
 
 struct DeckMachRow {    // A1.2 item 12 (one card per Mach number)
@@ -104,6 +106,10 @@ Deck parse_deck(const std::string& text, const std::string& source_name);
 /// Converts to an SI Vehicle (named after the stem of deck.source) and validates it.
 /// Throws InputError: deck-located for deck-level problems, validate()'s key path otherwise.
 Vehicle deck_to_vehicle(const Deck& deck);
+
+/// Where each Vehicle key of deck_to_vehicle(deck) came from: "launch.elevation_deg" → THETO
+/// (card, columns). Errors located by it read "deck.dat:6:1: THETO: card 6, columns 1-10: …".
+SourceMap deck_source_map(const Deck& deck);
 
 /// A block of "# " comment lines recording the deck, its card count, NOROL/NCOUT/NFIN, the
 /// deck items not carried into the Vehicle and the conversion factors (for an imported YAML).

@@ -10,6 +10,10 @@ namespace balsim {
 
 bool is_deck_path(const std::string& path);
 
+/// The whole content of an input file; InputError (exit 2) "PATH: is a directory; expected
+/// WHAT" or "cannot open the file" / "cannot read the file".
+std::string read_input_file(const std::string& path, const std::string& what);
+
 /// Loads and validates; throws InputError naming file, line (or card), key and expectation.
 Vehicle load_vehicle(const std::string& path);
 

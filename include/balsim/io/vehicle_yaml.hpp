@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "balsim/io/source_map.hpp"
 #include "balsim/model/vehicle.hpp"
 
 namespace balsim {
@@ -31,6 +32,7 @@ struct CaseSpec {
 struct VehicleFile {
   Vehicle vehicle;
   std::vector<CaseSpec> cases;
+  SourceMap where;  ///< every key's location (locates errors raised after reading)
 };
 
 /// Reads and checks a vehicle file. Relative thrust_file paths are resolved against the
@@ -56,6 +58,12 @@ VehicleFile parse_vehicle_file(const std::string& text, const std::string& sourc
 /// ' ' or '-'; at most 64 characters; not "cases.csv").
 Vehicle parse_vehicle_case(const std::string& text, const std::string& source_name,
                            const std::string& base_dir, std::size_t index);
+
+/// The file and every one of its cases, read once (linear in the number of cases and in the
+/// file's size): `base` receives the file itself, the result has one VehicleFile per case
+/// (as parse_vehicle_case; its `where` locates later errors in the case's terms).
+std::vector<VehicleFile> parse_vehicle_cases(const std::string& text, const std::string& source_name,
+                                             const std::string& base_dir, VehicleFile& base);
 
 /// Writes `v` in the documented format (every key explicit, thrust tables inline, numbers in
 /// shortest round-trip form), so that parse_vehicle_yaml(written) reproduces `v` field for

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "balsim/io/deck.hpp"
+#include "balsim/io/source_map.hpp"
 #include "balsim/io/tables.hpp"
 #include "balsim/model/vehicle.hpp"
 #include "balsim/sim/simulation.hpp"
@@ -24,6 +25,7 @@ struct RunCase {
   std::string name;    ///< the case's name (its output directory when CaseSet::named)
   std::string origin;  ///< where it comes from, for messages: "cases[1], line 57", "INPUS shot 2: THETO = 50 deg"
   Vehicle vehicle;
+  SourceMap where;     ///< locates errors raised after loading (checks of command-line overrides, the launch state)
 };
 
 struct CaseSet {
