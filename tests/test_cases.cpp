@@ -22,7 +22,7 @@
 #include <nlohmann/json.hpp>
 
 #include "balsim/error.hpp"
-#include "balsim/io/deck.hpp"
+#include "balsim/legacy/deck.hpp"
 #include "balsim/io/vehicle_yaml.hpp"
 #include "balsim/sim/cases.hpp"
 #include "vehicle_yaml_fixture.hpp"

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "balsim/error.hpp"
-#include "balsim/io/deck.hpp"
+#include "balsim/legacy/deck.hpp"
 #include "deck_fixtures.hpp"
 
 using namespace balsim;

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "balsim/error.hpp"
-#include "balsim/integrators/legacy_loop.hpp"
+#include "balsim/legacy/legacy_loop.hpp"
 #include "balsim/sim/simulation.hpp"
 #include "closed_form_vehicles.hpp"
 #include "integrator_toys.hpp"  // printable Status, RecordKind

@@ -17,9 +17,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "balsim/io/deck.hpp"
+#include "balsim/legacy/deck.hpp"
 #include "balsim/io/vehicle_yaml.hpp"
-#include "balsim/sim/legacy_compare.hpp"
+#include "balsim/legacy/legacy_compare.hpp"
 #include "balsim/sim/simulation.hpp"
 
 namespace fs = std::filesystem;

@@ -1,4 +1,4 @@
-// The OUTPU tables (include/balsim/io/tables.hpp, docs/output-tables.md): headers and units
+// The OUTPU tables (include/balsim/legacy/tables.hpp, docs/output-tables.md): headers and units
 // as the 1983 listing prints them, imperial vs metric conversion by hand, rows at the DELPT
 // interval, hand-computed mass properties and thrust, and the tabulated rates against finite
 // differences of the tabulated states.
@@ -21,7 +21,7 @@
 #include <string>
 #include <vector>
 
-#include "balsim/io/tables.hpp"
+#include "balsim/legacy/tables.hpp"
 #include "balsim/io/vehicle_yaml.hpp"
 #include "balsim/sim/simulation.hpp"
 #include "vehicle_yaml_fixture.hpp"

@@ -1,5 +1,5 @@
 // balsim — `balsim compare VEHICLE|DECK`: the 1983 loop vs classic RK4 at the same steps vs a
-// CVODE reference, with the attribution of the legacy error (sim/legacy_compare.hpp,
+// CVODE reference, with the attribution of the legacy error (legacy/legacy_compare.hpp,
 // docs/legacy.md §4). Writes DIR/compare.json, DIR/compare.csv and DIR/compare.png (plotted by
 // scripts/plot_compare.py with Debian's /usr/bin/python3 + matplotlib; without matplotlib the
 // JSON and CSV are still written and the command says so).
@@ -15,7 +15,7 @@
 #include "balsim/error.hpp"
 #include "balsim/io/output.hpp"
 #include "balsim/io/vehicle_loader.hpp"
-#include "balsim/sim/legacy_compare.hpp"
+#include "balsim/legacy/legacy_compare.hpp"
 
 namespace balsim::cli {
 

@@ -14,7 +14,7 @@
 
 #include "balsim/cli/commands.hpp"
 #include "balsim/error.hpp"
-#include "balsim/io/deck.hpp"
+#include "balsim/legacy/deck.hpp"
 #include "balsim/io/output.hpp"
 #include "balsim/io/vehicle_yaml.hpp"
 

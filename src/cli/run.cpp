@@ -8,7 +8,7 @@
 #include "balsim/cli/commands.hpp"
 #include "balsim/error.hpp"
 #include "balsim/io/output.hpp"
-#include "balsim/io/tables.hpp"
+#include "balsim/legacy/tables.hpp"
 #include "balsim/io/vehicle_loader.hpp"
 #include "balsim/sim/error_estimate.hpp"
 #include "balsim/sim/cases.hpp"

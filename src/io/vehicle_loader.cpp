@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 
-#include "balsim/io/deck.hpp"
+#include "balsim/legacy/deck.hpp"
 #include "balsim/io/vehicle_yaml.hpp"
 
 namespace balsim {

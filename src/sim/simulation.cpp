@@ -9,7 +9,7 @@
 
 #include "balsim/error.hpp"
 #include "balsim/integrators/cvode_integrator.hpp"
-#include "balsim/integrators/legacy_loop.hpp"
+#include "balsim/legacy/legacy_loop.hpp"
 #include "balsim/integrators/rk4_integrator.hpp"
 
 namespace balsim {

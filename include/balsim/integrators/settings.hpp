@@ -28,7 +28,7 @@ struct Rk4Settings {
   bool align = true;
 };
 
-/// The 1983 main loop (integrators/legacy_loop.hpp, docs/legacy.md). Fields ≤ 0 take the
+/// The 1983 main loop (legacy/legacy_loop.hpp, docs/legacy.md). Fields ≤ 0 take the
 /// vehicle file's value. The defaults reproduce the listing; the other choices exist for
 /// `balsim compare`, which varies one behaviour at a time.
 struct LegacySettings {

@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "balsim/io/deck.hpp"
-#include "balsim/io/tables.hpp"
+#include "balsim/legacy/deck.hpp"
+#include "balsim/legacy/tables.hpp"
 #include "balsim/model/vehicle.hpp"
 #include "balsim/sim/simulation.hpp"
 

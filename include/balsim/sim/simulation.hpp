@@ -87,7 +87,7 @@ struct FlightResult {
   std::vector<std::vector<double>> rows;  ///< trajectory table (trajectory_columns())
   std::vector<std::string> row_event;     ///< per row: the event's name, empty for samples
   /// Per row: the state vector (SixDof::layout()) and the launch mode it was recorded with, so
-  /// that any derived quantity can be re-evaluated (io/tables.hpp: the OUTPU tables).
+  /// that any derived quantity can be re-evaluated (legacy/tables.hpp: the OUTPU tables).
   std::vector<std::vector<double>> row_state;
   std::vector<int> row_mode;
   std::vector<EventRecord> events;

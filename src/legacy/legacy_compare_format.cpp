@@ -1,11 +1,11 @@
 // balsim — compare.json, compare.csv and the terminal table of `balsim compare`
-// (include/balsim/sim/legacy_compare.hpp).
+// (include/balsim/legacy/legacy_compare.hpp).
 #include <fmt/format.h>
 
 #include <cmath>
 #include <string_view>
 
-#include "balsim/sim/legacy_compare.hpp"
+#include "balsim/legacy/legacy_compare.hpp"
 
 namespace balsim {
 

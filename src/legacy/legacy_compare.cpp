@@ -1,5 +1,5 @@
-// balsim — the legacy comparison (include/balsim/sim/legacy_compare.hpp, docs/legacy.md §4).
-#include "balsim/sim/legacy_compare.hpp"
+// balsim — the legacy comparison (include/balsim/legacy/legacy_compare.hpp, docs/legacy.md §4).
+#include "balsim/legacy/legacy_compare.hpp"
 
 #include <fmt/format.h>
 

@@ -14,7 +14,7 @@
 #include <string_view>
 
 #include "balsim/error.hpp"
-#include "balsim/io/deck.hpp"
+#include "balsim/legacy/deck.hpp"
 
 namespace balsim {
 namespace {

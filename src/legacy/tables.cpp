@@ -1,5 +1,5 @@
-// balsim — the OUTPU tables (see include/balsim/io/tables.hpp and docs/output-tables.md).
-#include "balsim/io/tables.hpp"
+// balsim — the OUTPU tables (see include/balsim/legacy/tables.hpp and docs/output-tables.md).
+#include "balsim/legacy/tables.hpp"
 
 #include <fmt/format.h>
 

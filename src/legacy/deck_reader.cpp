@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "balsim/error.hpp"
-#include "balsim/io/deck.hpp"
+#include "balsim/legacy/deck.hpp"
 
 namespace balsim {
 namespace {

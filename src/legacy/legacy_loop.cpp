@@ -1,6 +1,6 @@
-// balsim — the 1983 main loop (documented in include/balsim/integrators/legacy_loop.hpp and
+// balsim — the 1983 main loop (documented in include/balsim/legacy/legacy_loop.hpp and
 // docs/legacy.md). Seed line numbers refer to /work/shared/seed/000_578b7f1573bae375.txt.
-#include "balsim/integrators/legacy_loop.hpp"
+#include "balsim/legacy/legacy_loop.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "balsim/error.hpp"
-#include "integration_common.hpp"
+#include "../integrators/integration_common.hpp"
 
 namespace balsim {
 

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "balsim/error.hpp"
-#include "balsim/io/deck.hpp"
+#include "balsim/legacy/deck.hpp"
 
 namespace balsim {
 namespace {
