@@ -10,7 +10,7 @@
 #include "balsim/io/output.hpp"
 #include "balsim/io/output_set.hpp"
 #include "balsim/io/run_limits.hpp"
-#include "balsim/io/tables.hpp"
+#include "balsim/legacy/tables.hpp"
 #include "balsim/io/vehicle_loader.hpp"
 #include "balsim/sim/error_estimate.hpp"
 #include "balsim/sim/cases.hpp"

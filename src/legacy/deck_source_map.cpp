@@ -1,12 +1,12 @@
 // balsim — the card and columns of every Vehicle key of a converted deck (deck_source_map in
-// balsim/io/deck.hpp): the keys validate() and the run limits name (docs/vehicle-format.md)
+// balsim/legacy/deck.hpp): the keys validate() and the run limits name (docs/vehicle-format.md)
 // mapped to the A1.2 variables deck_to_vehicle() (deck_convert.cpp) converts them from.
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "balsim/error.hpp"
-#include "balsim/io/deck.hpp"
+#include "balsim/legacy/deck.hpp"
 
 namespace balsim {
 namespace {
