@@ -29,6 +29,11 @@ struct ImportArgs {
 };
 
 int cmd_import_deck(const ImportArgs& a) {
+  std::error_code ec;  // never replace the deck being read
+  if (std::filesystem::equivalent(a.deck, a.output, ec))
+    throw InputError("--output", "'" + a.output + "' is the deck being imported; expected a new file name "
+                                 "for the YAML vehicle (e.g. " + std::filesystem::path(a.deck).stem().string() +
+                                 ".yaml)");
   const Deck deck = read_deck(a.deck);         // card structure (InputError: card, column)
   const Vehicle v = deck_to_vehicle(deck);     // SI conversion + validate()
   std::ostringstream yaml;

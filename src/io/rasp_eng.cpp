@@ -126,7 +126,9 @@ ThrustCurve parse_rasp_eng(std::istream& in, const std::string& source_name) {
            "(only single-motor .eng files are supported)");
     add_point(c, f, line, "2: t_s thrust_N");
   }
-  if (!header) fail(c.source, line, "header", "no header line; expected a RASP .eng motor");
+  if (!header)
+    fail(c.source, line, "header",
+         std::string(line == 0 ? "the file is empty" : "no header line") + "; expected a RASP .eng motor");
   if (!c.t_s.empty() && c.t_s.front() > 0) {  // RASP: thrust rises linearly from (0, 0)
     c.t_s.insert(c.t_s.begin(), 0.0);
     c.thrust_N.insert(c.thrust_N.begin(), 0.0);

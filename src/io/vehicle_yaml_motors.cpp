@@ -37,7 +37,12 @@ MotorType read_motor(MapReader& m, const std::string& name, const std::string& b
     }
   } else {
     const std::string path = resolve(base_dir, m.string("thrust_file", std::nullopt));
-    if (!std::filesystem::is_regular_file(path))
+    std::error_code ec;  // e.g. a name over the system's limit (ENAMETOOLONG): an input error
+    const bool regular = std::filesystem::is_regular_file(path, ec);
+    if (ec && ec != std::errc::no_such_file_or_directory)
+      m.fail("thrust_file", "cannot use '" + path + "': " + ec.message() +
+                                "; expected a RASP .eng or CSV thrust file (a path relative to the vehicle file)");
+    if (!regular)
       m.fail("thrust_file", "file '" + path + "' not found; expected a RASP .eng or CSV thrust "
                             "file (a path relative to the vehicle file)");
     m.ctx().record(m.canon("thrust"), m.mark_of("thrust_file"), m.display("thrust_file"));
@@ -45,12 +50,8 @@ MotorType read_motor(MapReader& m, const std::string& name, const std::string& b
       curve = read_thrust_file(path);  // its errors name the thrust file and its line ...
     } catch (const InputError& e) {    // ... and we add which key of which file read it
       const YAML::Mark at = m.mark_of("thrust_file");
-      const std::string prefix = e.file() + ":" + std::to_string(e.line()) + ":" +
-                                 std::to_string(e.column()) + ": " + e.key() + ": ";
-      std::string problem = e.what();
-      if (problem.rfind(prefix, 0) == 0) problem.erase(0, prefix.size());
       throw InputError(e.file(), e.line(), e.column(), e.key(),
-                       problem + " [thrust_file of " + m.display() + ", " + m.ctx().file() + ":" +
+                       problem_of(e) + " [thrust_file of " + m.display() + ", " + m.ctx().file() + ":" +
                            std::to_string(at.line + 1) + "]");
     }
     t.thrust.x = curve->t_s;
