@@ -21,6 +21,23 @@ add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-con
 # No fused multiply-add contraction: keeps results identical between builds (legacy parity).
 add_compile_options(-ffp-contract=off)
 
+# Hardening builds (scripts/sanitize-and-fuzz.sh; docs/hardening.md):
+#   -DBALSIM_SANITIZE=address,undefined  every target compiled and linked with these sanitizers
+#   -DBALSIM_FUZZ=ON                     (clang) the libFuzzer targets of fuzz/, the library
+#                                        instrumented for them (-fsanitize=fuzzer-no-link)
+set(BALSIM_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined")
+option(BALSIM_FUZZ "Build the libFuzzer targets in fuzz/ (clang)" OFF)
+if(BALSIM_SANITIZE)
+  add_compile_options(-fsanitize=${BALSIM_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=${BALSIM_SANITIZE})
+endif()
+if(BALSIM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "BALSIM_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 file(GLOB_RECURSE BALSIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cpp)
 list(FILTER BALSIM_SOURCES EXCLUDE REGEX ".*/src/cli/.*")
 file(GLOB BALSIM_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cpp)
@@ -34,6 +51,10 @@ target_link_libraries(balsim PRIVATE balsim_core CLI11::CLI11)
 # The source tree (plotting scripts, shipped vehicles) for the CLI, tests and benchmarks only: the
 # library itself carries no build path.
 target_compile_definitions(balsim PRIVATE BALSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+if(BALSIM_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 enable_testing()
 add_subdirectory(tests)

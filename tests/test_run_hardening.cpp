@@ -131,3 +131,17 @@ BOOST_AUTO_TEST_CASE(a_directory_as_the_vehicle_is_exit_2) {
   BOOST_TEST(slurp(d / "log").find("is a directory") != std::string::npos, slurp(d / "log"));
   BOOST_TEST(nothing_written(d / "out"));
 }
+
+BOOST_AUTO_TEST_CASE(converge_and_compare_apply_the_run_limits_to_their_options) {
+  const fs::path d = fresh_dir("runhard", "study");
+  int rc = run_balsim("converge '" + kSrc + "/vehicles/mk66.yaml' --sample-dt 1e-9 --output-dir '" +
+                          (d / "cv").string() + "'", d / "log");
+  BOOST_TEST(rc == 2, slurp(d / "log"));
+  BOOST_TEST(slurp(d / "log").find("--sample-dt: got 1e-09 s") != std::string::npos, slurp(d / "log"));
+  BOOST_TEST(nothing_written(d / "cv"));
+  rc = run_balsim("compare '" + kSrc + "/tests/fixtures/single_stage.dat' --dt-burn 1e-300 --output-dir '" +
+                      (d / "cp").string() + "'", d / "log");
+  BOOST_TEST(rc == 2, slurp(d / "log"));
+  BOOST_TEST(slurp(d / "log").find("--dt-burn: got 1e-300 s") != std::string::npos, slurp(d / "log"));
+  BOOST_TEST(nothing_written(d / "cp"));
+}

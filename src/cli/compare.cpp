@@ -16,6 +16,7 @@
 #include "balsim/io/output.hpp"
 #include "balsim/io/vehicle_loader.hpp"
 #include "balsim/legacy/legacy_compare.hpp"
+#include "run_checks.hpp"
 
 namespace balsim::cli {
 
@@ -60,6 +61,12 @@ int cmd_compare(const CompareArgs& a) {
   if (a.dt_coast) o.dt_coast = *a.dt_coast;
   if (a.sample_dt) o.sample_dt = *a.sample_dt;
   if (a.rtol) o.ref_rtol = *a.rtol;
+  SimulationSpec limits = v.sim;  // the run limits (balsim/io/run_limits.hpp) on the options' values
+  if (a.dt_burn) limits.dt_burn_s = *a.dt_burn;
+  if (a.dt_coast) limits.dt_coast_s = *a.dt_coast;
+  if (a.sample_dt) limits.sample_dt_s = *a.sample_dt;
+  check_option_limits(limits, {{"simulation.t_stop_s", "--t-stop"}, {"simulation.dt_burn_s", "--dt-burn"},
+                               {"simulation.dt_coast_s", "--dt-coast"}, {"simulation.sample_dt_s", "--sample-dt"}});
   const LegacyComparison c = compare_legacy(sys, o);
 
   const fs::path dir = a.output_dir.empty() ? fs::path("out") / fs::path(a.vehicle).stem() / "compare" : fs::path(a.output_dir);

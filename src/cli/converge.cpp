@@ -17,6 +17,7 @@
 #include "balsim/io/output.hpp"
 #include "balsim/io/vehicle_loader.hpp"
 #include "balsim/sim/convergence.hpp"
+#include "run_checks.hpp"
 
 extern char** environ;
 
@@ -94,6 +95,12 @@ int cmd_converge(const ConvergeArgs& a) {
   s.reference_rtol = a.ref_rtol;
   s.cvode_method = a.method == "bdf" ? CvodeSettings::Method::Bdf : CvodeSettings::Method::Adams;
   if (a.sample_dt) s.sample_dt_s = *a.sample_dt;
+  SimulationSpec limits = v.sim;  // the run limits (balsim/io/run_limits.hpp) on the options' values
+  if (a.sample_dt) limits.sample_dt_s = *a.sample_dt;
+  for (double dt : s.dt_burn_s) limits.dt_burn_s = std::min(limits.dt_burn_s, dt);
+  if (a.dt_coast) limits.dt_coast_s = *a.dt_coast;
+  check_option_limits(limits, {{"simulation.t_stop_s", "--t-stop"}, {"simulation.dt_burn_s", "--dt"},
+                               {"simulation.dt_coast_s", "--dt-coast"}, {"simulation.sample_dt_s", "--sample-dt"}});
   std::vector<StudyMethod> fixed;
   bool sweep = false;
   for (const auto& name : a.methods) {

@@ -46,6 +46,15 @@ void check_case(const RunCase& c, bool named, const OptionKeys& options) {
   }
 }
 
+void check_option_limits(const SimulationSpec& s, const OptionKeys& options) {
+  try {
+    check_run_limits(s);
+  } catch (const InputError& e) {
+    if (const auto it = options.find(e.key()); it != options.end()) throw InputError(it->second, problem_of(e));
+    throw;
+  }
+}
+
 std::string non_finite_summary_value(const FlightSummary& s) {
   const std::vector<std::pair<const char*, double>> values{
       {"range_m", s.range_m},           {"cross_range_m", s.cross_range_m},

@@ -21,6 +21,10 @@ using OptionKeys = std::map<std::string, std::string>;
 /// InputError located at the option that gave the value or at the file's key (c.where).
 void check_case(const RunCase& c, bool named, const OptionKeys& options);
 
+/// check_run_limits(s) for settings that command-line options replaced: an error at a key
+/// the options give is reported at the option ("--sample-dt: got 1e-07 s, ...").
+void check_option_limits(const SimulationSpec& s, const OptionKeys& options);
+
 /// The first non-finite summary value of a flight ("max_mach", ...), or "" when all are finite.
 std::string non_finite_summary_value(const FlightSummary& s);
 

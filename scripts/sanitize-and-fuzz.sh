@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# The hardening checks of CI (docs/hardening.md), after the normal build and suite:
+#  1. a clang build in build-hardening/ with -DBALSIM_SANITIZE=address,undefined and
+#     -DBALSIM_FUZZ=ON: the core library, the balsim CLI, the libFuzzer targets and a subset
+#     of the tests (the readers, the input-error paths, the output set, the rhs, both
+#     integrators), run under AddressSanitizer + UndefinedBehaviorSanitizer;
+#  2. a smoke run of each fuzz target (FUZZ_SECONDS, default 20 s each) on a copy of its seed
+#     corpus (fuzz/corpus/*); a crash, a sanitizer report or an exception other than
+#     InputError fails the script and leaves the reproducer in build-hardening/fuzz-findings/.
+# Usage: scripts/sanitize-and-fuzz.sh   (FUZZ_SECONDS=0 skips the fuzz runs)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+B=build-hardening
+JOBS=$(nproc 2>/dev/null || echo 2)
+FUZZ_SECONDS=${FUZZ_SECONDS:-20}
+TESTS=(test_input_hardening test_run_hardening test_output_set test_vehicle_yaml test_vehicle_yaml_errors
+       test_deck test_deck_convert test_cli test_propulsion test_six_dof test_rk4 test_closed_forms)
+LAUNCHER=()
+command -v ccache >/dev/null && LAUNCHER=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+
+cmake -S . -B "$B" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
+      -DBALSIM_SANITIZE=address,undefined -DBALSIM_FUZZ=ON "${LAUNCHER[@]}" >/dev/null
+cmake --build "$B" -j"$JOBS" --target balsim fuzz_vehicle_yaml fuzz_deck fuzz_thrust "${TESTS[@]}"
+
+export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
+export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+regex="^($(IFS='|'; echo "${TESTS[*]}"))\$"
+ctest --test-dir "$B" -R "$regex" --output-on-failure -j"$JOBS"
+
+if [ "$FUZZ_SECONDS" -gt 0 ]; then
+  mkdir -p "$B/fuzz-findings"
+  for t in vehicle_yaml:yaml deck:deck thrust:thrust; do
+    target=${t%%:*} corpus=${t##*:}
+    work="$B/fuzz-corpus/$corpus"
+    rm -rf "$work" && mkdir -p "$work" && cp fuzz/corpus/"$corpus"/* "$work"/
+    echo "fuzz: fuzz_$target for $FUZZ_SECONDS s"
+    "$B/fuzz/fuzz_$target" -max_total_time="$FUZZ_SECONDS" -timeout=10 -rss_limit_mb=2048 -max_len=8192 \
+        -print_final_stats=1 -artifact_prefix="$B/fuzz-findings/$target-" "$work" 2>"$B/fuzz-$target.log" ||
+      { tail -40 "$B/fuzz-$target.log"; echo "fuzz: fuzz_$target found a problem (reproducer in $B/fuzz-findings/)"; exit 1; }
+    grep -E "stat::number_of_executed_units|stat::peak_rss_mb" "$B/fuzz-$target.log" | tr '\n' ' '; echo
+  done
+fi
