@@ -16,6 +16,7 @@ find_package(Boost REQUIRED COMPONENTS unit_test_framework)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(fmt REQUIRED)
+include(GNUInstallDirs)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 # No fused multiply-add contraction: keeps results identical between builds (legacy parity).
@@ -25,15 +26,28 @@ file(GLOB_RECURSE BALSIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cpp
 list(FILTER BALSIM_SOURCES EXCLUDE REGEX ".*/src/cli/.*")
 file(GLOB BALSIM_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cpp)
 add_library(balsim_core STATIC ${BALSIM_SOURCES})
-target_include_directories(balsim_core PUBLIC ${CMAKE_SOURCE_DIR}/include)
+add_library(balsim::balsim ALIAS balsim_core)
+target_include_directories(balsim_core PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include>
+                                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(balsim_core PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json fmt::fmt
                       PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial)
+# Position-independent so that the Python module (python/) can link it; installed as balsim::balsim.
+set_target_properties(balsim_core PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME balsim OUTPUT_NAME balsim)
 
 add_executable(balsim ${BALSIM_CLI_SOURCES})
 target_link_libraries(balsim PRIVATE balsim_core CLI11::CLI11)
-# The source tree (plotting scripts, shipped vehicles) for the CLI, tests and benchmarks only: the
-# library itself carries no build path.
-target_compile_definitions(balsim PRIVATE BALSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# The CLI finds its plotting scripts relative to its executable (src/cli/data_dir.cpp): installed,
+# PREFIX/bin/balsim → PREFIX/share/balsim; in the build tree, BUILD/balsim → BUILD/share/balsim,
+# links made here to the source tree's scripts/ and vehicles/.
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/share/balsim)
+foreach(d scripts vehicles)
+  if(NOT EXISTS ${CMAKE_BINARY_DIR}/share/balsim/${d})
+    file(CREATE_LINK ${CMAKE_SOURCE_DIR}/${d} ${CMAKE_BINARY_DIR}/share/balsim/${d} SYMBOLIC)
+  endif()
+endforeach()
+set_source_files_properties(${CMAKE_SOURCE_DIR}/src/api/vehicle_spec.cpp PROPERTIES
+                            COMPILE_DEFINITIONS BALSIM_LIBRARY_VERSION="${PROJECT_VERSION}")
+
 
 enable_testing()
 add_subdirectory(tests)
@@ -44,3 +58,7 @@ find_package(benchmark QUIET)
 if(benchmark_FOUND AND EXISTS ${CMAKE_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
 endif()
+if(EXISTS ${CMAKE_SOURCE_DIR}/python/CMakeLists.txt)
+  add_subdirectory(python)  # the Python module, when pybind11 and Python 3 are found
+endif()
+include(cmake/BalsimInstall.cmake)

@@ -9,3 +9,8 @@ foreach(src ${BALSIM_TEST_SOURCES})
            WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(${name} PROPERTIES LABELS unit TIMEOUT 300)
 endforeach()
+
+# Install into a temporary prefix, build examples/cpp against it with find_package, run it and the
+# installed CLI from outside the tree (tests/install_test.sh). Uses the already-built tree.
+add_test(NAME install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+set_tests_properties(install PROPERTIES LABELS install TIMEOUT 300)

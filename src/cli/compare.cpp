@@ -38,7 +38,7 @@ std::string shell_quote(const std::string& s) {
 /// Runs the plot script; returns a note for the terminal (empty when the PNG was written).
 std::string plot(const fs::path& csv, const fs::path& png, const std::string& title) {
   const fs::path python = "/usr/bin/python3";
-  const fs::path script = fs::path(BALSIM_SOURCE_DIR) / "scripts" / "plot_compare.py";
+  const fs::path script = script_path("plot_compare.py");
   if (!fs::exists(python)) return "compare.png not written: /usr/bin/python3 is missing";
   if (!fs::exists(script)) return "compare.png not written: " + script.string() + " is missing";
   const std::string cmd = shell_quote(python.string()) + " " + shell_quote(script.string()) + " " +

@@ -4,11 +4,6 @@
 // PNG plots (scripts/plot_convergence.py, Debian's /usr/bin/python3 + matplotlib).
 #include <fmt/format.h>
 
-#include <spawn.h>
-#include <sys/wait.h>
-
-#include <cerrno>
-#include <cstring>
 #include <filesystem>
 #include <iostream>
 
@@ -17,8 +12,6 @@
 #include "balsim/io/output.hpp"
 #include "balsim/io/vehicle_loader.hpp"
 #include "balsim/sim/convergence.hpp"
-
-extern char** environ;
 
 namespace balsim::cli {
 
@@ -48,27 +41,7 @@ constexpr const char* kPlots[] = {"error_vs_step.png", "work_precision.png"};
 /// Runs `python script csv outdir`; returns "" on success, else the reason.
 std::string run_plot_script(const std::string& python, const std::string& script, const fs::path& csv,
                             const fs::path& dir) {
-  if (!fs::exists(script)) return "plot script " + script + " not found";
-  for (const char* p : kPlots) {
-    std::error_code ec;
-    fs::remove(dir / p, ec);  // so that a stale plot is never reported as written
-  }
-  std::vector<std::string> args = {python, script, csv.string(), dir.string()};
-  std::vector<char*> argv;
-  for (auto& s : args) argv.push_back(s.data());
-  argv.push_back(nullptr);
-  pid_t pid = 0;
-  const int rc = posix_spawn(&pid, python.c_str(), nullptr, nullptr, argv.data(), environ);
-  if (rc != 0) return "cannot start " + python + ": " + std::strerror(rc);
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0)
-    if (errno != EINTR) return std::string("waitpid: ") + std::strerror(errno);
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
-    return fmt::format("{} {} exited with status {}", python, script,
-                       WIFEXITED(status) ? WEXITSTATUS(status) : -1);
-  for (const char* p : kPlots)
-    if (!fs::exists(dir / p)) return std::string("the plot script did not write ") + p;
-  return {};
+  return run_python_script(python, script, {csv.string(), dir.string()}, dir, {std::begin(kPlots), std::end(kPlots)});
 }
 
 int cmd_converge(const ConvergeArgs& a) {
@@ -118,7 +91,7 @@ int cmd_converge(const ConvergeArgs& a) {
   validate(s);
   const fs::path dir = a.output_dir.empty() ? fs::path("out") / fs::path(a.vehicle).stem() / "converge" : fs::path(a.output_dir);
   const std::string script =
-      a.plot_script.empty() ? std::string(BALSIM_SOURCE_DIR) + "/scripts/plot_convergence.py" : a.plot_script;
+      a.plot_script.empty() ? script_path("plot_convergence.py").string() : a.plot_script;
 
   if (!a.quiet)
     s.progress = [&a](const std::string& msg) {
@@ -190,7 +163,7 @@ void register_converge(CLI::App& app, Commands& out) {
   cmd->add_option("--output-dir", a->output_dir, "where to write (default out/<file stem>/converge)");
   cmd->add_flag("--no-plots", a->no_plots, "do not run the plot script");
   cmd->add_option("--python", a->python, "Python interpreter for the plots (default /usr/bin/python3)");
-  cmd->add_option("--plot-script", a->plot_script, "plot script (default <source>/scripts/plot_convergence.py)");
+  cmd->add_option("--plot-script", a->plot_script, "plot script (default PREFIX/share/balsim/scripts/plot_convergence.py)");
   cmd->add_flag("-q,--quiet", a->quiet, "print nothing on success");
   cmd->add_flag("-v,--verbose", a->verbose, "print each run as it starts (stderr)");
   cmd->footer(

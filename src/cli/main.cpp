@@ -6,23 +6,28 @@
 #include <cstdio>
 
 #include "balsim/cli/commands.hpp"
+#include "balsim/balsim.hpp"
 #include "balsim/error.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"balsim — six-degree-of-freedom trajectories of multistage ballistic rockets\n"
                "(a reimplementation of BALSIM, DRES SM 1081, 1983). SI units inside; see README.md."};
+  app.set_version_flag("--version", std::string("balsim ") + balsim::library_version());
   app.require_subcommand(1);
   balsim::cli::Commands commands;
   balsim::cli::register_run(app, commands);
   balsim::cli::register_deck_commands(app, commands);
   balsim::cli::register_converge(app, commands);
   balsim::cli::register_compare(app, commands);
+  balsim::cli::register_plot(app, commands);
 
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     app.exit(e);

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "balsim/balsim.hpp"
 #include "balsim/cli/commands.hpp"
 #include "balsim/error.hpp"
 #include "balsim/io/output.hpp"
@@ -29,6 +30,7 @@ struct RunArgs {
   int tables = -1;     // --tables N (OUTPU tables 1..N); -1: the deck's NCOUT, else none
   std::string units;   // --units metric|imperial; "": the deck's NCOUT, else metric
   bool error_estimate = false;  // --error-estimate (src/sim/error_estimate.cpp)
+  bool plots = false;           // --plots: trajectory.png, flight.png (src/cli/plot.cpp)
 };
 
 namespace fs = std::filesystem;
@@ -74,6 +76,9 @@ void add_run_options(CLI::App& cmd, RunArgs& a) {
   cmd.add_flag("--error-estimate", a.error_estimate,
                "rerun more accurately (cvode: rtol/100, atol/100; rk4: dt/2, Richardson) and report every summary\n"
                "quantity with its estimated integration error (summary.json: {\"value\", \"error_estimate\"})");
+  cmd.add_flag("--plots", a.plots,
+               "also draw DIR/trajectory.png and DIR/flight.png (as `balsim plot DIR`; needs python3-matplotlib,\n"
+               "whose absence is reported but does not fail the run)");
   cmd.footer(
       "Writes DIR/trajectory.csv (one row per sample and per event, units in the header),\n"
       "DIR/events.csv, DIR/summary.json (and DIR/tables.txt with --tables) and the summary table\n"
@@ -82,17 +87,22 @@ void add_run_options(CLI::App& cmd, RunArgs& a) {
       "3 solver failure (the trajectory up to the failure is written, reason in summary.json).");
 }
 
-/// The command line's overrides of the vehicle file (applied to every case).
-void apply_overrides(const RunArgs& a, Vehicle& v) {
-  if (!a.formulation.empty())
-    v.sim.formulation = a.formulation == "general"        ? Formulation::General
-                        : a.formulation == "axisymmetric" ? Formulation::Axisymmetric
-                                                          : Formulation::Nonrolling;
-  if (!a.attitude.empty()) v.sim.attitude = a.attitude == "euler" ? AttitudeRep::Euler : AttitudeRep::Quaternion;
-  if (a.t_stop) v.sim.t_stop_s = *a.t_stop;
-  if (a.sample_dt) v.sim.sample_dt_s = *a.sample_dt;
-  if (a.dt_burn) v.sim.dt_burn_s = *a.dt_burn;
-  if (a.dt_coast) v.sim.dt_coast_s = *a.dt_coast;
+/// The command line's options as the library's FlyOptions (include/balsim/balsim.hpp).
+FlyOptions fly_options(const RunArgs& a) {
+  FlyOptions o;
+  o.integrator = a.integrator;
+  o.method = a.method;
+  o.rtol = a.rtol;
+  o.atol = a.atol;
+  o.max_steps = a.max_steps;
+  o.dt_burn = a.dt_burn;
+  o.dt_coast = a.dt_coast;
+  o.align = !a.no_align;
+  o.sample_dt = a.sample_dt;
+  o.t_stop = a.t_stop;
+  o.formulation = a.formulation;
+  o.attitude = a.attitude;
+  return o;
 }
 
 /// How one case of a run is written and reported.
@@ -108,57 +118,13 @@ int run_case(const RunArgs& a, const Vehicle& v, const fs::path& dir, const Case
              FlightSummary& summary_out) {
   const SixDof sys(v);  // validates
 
-  RunOptions opt;
-  opt.integrator = a.integrator == "rk4"      ? IntegratorKind::Rk4
-                   : a.integrator == "legacy" ? IntegratorKind::Legacy
-                                              : IntegratorKind::Cvode;
-  opt.legacy.dt_burn = v.sim.dt_burn_s;  // legacy: DEL2, DEL1, DELPT of the vehicle (after overrides)
-  opt.legacy.dt_coast = v.sim.dt_coast_s;
-  opt.legacy.output_dt = v.sim.sample_dt_s;
-  if (a.rtol) opt.cvode.rtol = *a.rtol;
-  if (a.atol) opt.cvode.atol = *a.atol;
-  if (a.max_steps) opt.cvode.max_steps = *a.max_steps;
-  opt.cvode.method = a.method == "bdf" ? CvodeSettings::Method::Bdf : CvodeSettings::Method::Adams;
-  opt.rk4.dt_burn = v.sim.dt_burn_s;
-  opt.rk4.dt_coast = v.sim.dt_coast_s;
-  opt.rk4.align = !a.no_align;
-  opt.sample_dt = v.sim.sample_dt_s;
-
+  const RunOptions opt = run_options(fly_options(a), v);
   const FlightResult r = simulate(sys, opt);
-
-  nlohmann::json j = summary_json(v, r);
-  nlohmann::json settings = {{"integrator", integrator_name(opt.integrator)},
-                             {"formulation", v.sim.formulation == Formulation::General        ? "general"
-                                             : v.sim.formulation == Formulation::Axisymmetric ? "axisymmetric"
-                                                                                              : "nonrolling"},
-                             {"attitude", v.sim.attitude == AttitudeRep::Quaternion ? "quaternion" : "euler"},
-                             {"sample_dt_s", opt.sample_dt},
-                             {"t_stop_s", v.sim.t_stop_s},
-                             {"alt_stop_m", v.sim.alt_stop_m}};
-  if (opt.integrator == IntegratorKind::Cvode) {
-    settings["method"] = a.method;
-    settings["rtol"] = opt.cvode.rtol;
-    settings["atol"] = opt.cvode.atol;
-  } else {
-    settings["dt_burn_s"] = opt.rk4.dt_burn;
-    settings["dt_coast_s"] = opt.rk4.dt_coast;
-    settings["align_to_discontinuities"] = opt.integrator == IntegratorKind::Rk4 && opt.rk4.align;
-  }
-  j["settings"] = settings;
-  j["integrator"] = integrator_name(opt.integrator);
-  if (r.summary.listing_values)
-    j["legacy_note"] = "range_m = final XI, apogee_m = largest ALT above sea level, max_mach, max_qbar_pa: the "
-                       "1983 loop's own values, sampled at full steps (docs/legacy.md)";
+  nlohmann::json j = run_summary_json(sys, fly_options(a), opt, r);
   std::optional<ErrorEstimateReport> est;
   if (a.error_estimate) {
     est = estimate_run_errors(sys, opt, r);
     apply_error_estimates(j, *est);
-  }
-  if (r.summary.status == "solver_failure") {
-    nlohmann::json state;
-    const auto names = sys.layout().names();
-    for (std::size_t i = 0; i < names.size() && i < r.y_final.size(); ++i) state[names[i]] = r.y_final[i];
-    j["failure"] = {{"t_s", r.integration.t_final}, {"reason", r.summary.message}, {"last_good_state", state}};
   }
   if (!out.case_name.empty()) j["case"] = out.case_name;
   write_file_atomic(dir / "trajectory.csv", trajectory_csv(r));
@@ -166,6 +132,9 @@ int run_case(const RunArgs& a, const Vehicle& v, const fs::path& dir, const Case
   write_file_atomic(dir / "summary.json", j.dump(2) + "\n");
   if (out.tables > 0) write_file_atomic(dir / "tables.txt", tables_text(sys, r, out.tables, out.units, out.case_name));
   summary_out = r.summary;
+  if (a.plots)
+    if (const std::string why = plot_run_dir(dir); !why.empty())
+      std::cerr << "balsim: plots not written: " << why << "\n";
 
   if (r.summary.status == "solver_failure") {
     std::cerr << "balsim: solver failure: " << r.summary.message << "\n";
@@ -196,7 +165,7 @@ int cmd_run(const RunArgs& a) {
     throw InputError("--error-estimate", "not available for the legacy integrator (use cvode or rk4)");
   CaseSet set = load_cases(a.vehicle);
   for (RunCase& c : set.cases) {
-    apply_overrides(a, c.vehicle);
+    apply_fly_options(fly_options(a), c.vehicle);
     try {
       const SixDof check(c.vehicle);
     } catch (const InputError& e) {

@@ -1,0 +1,114 @@
+// balsim — fly() and the pieces `balsim run` shares with it (include/balsim/balsim.hpp): the
+// options of the command line applied to a vehicle, the integrator settings they give, and the
+// content of summary.json. src/cli/run.cpp calls the same three functions, so the library and
+// the CLI give the same numbers and the same summary, bit for bit.
+#include "balsim/balsim.hpp"
+#include "balsim/io/output.hpp"
+
+namespace balsim {
+
+namespace {
+
+const char* formulation_name(Formulation f) {
+  return f == Formulation::General ? "general" : f == Formulation::Axisymmetric ? "axisymmetric" : "nonrolling";
+}
+
+}  // namespace
+
+void apply_fly_options(const FlyOptions& o, Vehicle& v) {
+  if (!o.formulation.empty()) {
+    if (o.formulation == "general") v.sim.formulation = Formulation::General;
+    else if (o.formulation == "axisymmetric") v.sim.formulation = Formulation::Axisymmetric;
+    else if (o.formulation == "nonrolling") v.sim.formulation = Formulation::Nonrolling;
+    else throw InputError("formulation", "got '" + o.formulation + "'; expected general, axisymmetric or nonrolling");
+  }
+  if (!o.attitude.empty()) {
+    if (o.attitude != "euler" && o.attitude != "quaternion")
+      throw InputError("attitude", "got '" + o.attitude + "'; expected quaternion or euler");
+    v.sim.attitude = o.attitude == "euler" ? AttitudeRep::Euler : AttitudeRep::Quaternion;
+  }
+  if (o.t_stop) v.sim.t_stop_s = *o.t_stop;
+  if (o.sample_dt) v.sim.sample_dt_s = *o.sample_dt;
+  if (o.dt_burn) v.sim.dt_burn_s = *o.dt_burn;
+  if (o.dt_coast) v.sim.dt_coast_s = *o.dt_coast;
+}
+
+RunOptions run_options(const FlyOptions& o, const Vehicle& v) {
+  if (o.integrator != "cvode" && o.integrator != "rk4" && o.integrator != "legacy")
+    throw InputError("integrator", "got '" + o.integrator + "'; expected cvode, rk4 or legacy");
+  if (o.method != "adams" && o.method != "bdf")
+    throw InputError("method", "got '" + o.method + "'; expected adams or bdf");
+  for (const auto& [name, x] : {std::pair{"rtol", o.rtol}, std::pair{"atol", o.atol}})
+    if (x && !(*x > 0.0)) throw InputError(name, "got " + message_number(*x) + "; expected a number > 0");
+  if (o.max_steps && *o.max_steps <= 0) throw InputError("max_steps", "must be > 0");
+  RunOptions opt;
+  opt.integrator = o.integrator == "rk4"      ? IntegratorKind::Rk4
+                   : o.integrator == "legacy" ? IntegratorKind::Legacy
+                                              : IntegratorKind::Cvode;
+  opt.legacy.dt_burn = v.sim.dt_burn_s;  // legacy: DEL2, DEL1, DELPT of the vehicle (after overrides)
+  opt.legacy.dt_coast = v.sim.dt_coast_s;
+  opt.legacy.output_dt = v.sim.sample_dt_s;
+  if (o.rtol) opt.cvode.rtol = *o.rtol;
+  if (o.atol) opt.cvode.atol = *o.atol;
+  if (o.max_steps) opt.cvode.max_steps = *o.max_steps;
+  opt.cvode.method = o.method == "bdf" ? CvodeSettings::Method::Bdf : CvodeSettings::Method::Adams;
+  opt.rk4.dt_burn = v.sim.dt_burn_s;
+  opt.rk4.dt_coast = v.sim.dt_coast_s;
+  opt.rk4.align = o.align;
+  opt.sample_dt = v.sim.sample_dt_s;
+  return opt;
+}
+
+nlohmann::json run_summary_json(const SixDof& sys, const FlyOptions& o, const RunOptions& opt,
+                                const FlightResult& r) {
+  const Vehicle& v = sys.vehicle();
+  nlohmann::json j = summary_json(v, r);
+  nlohmann::json settings = {{"integrator", integrator_name(opt.integrator)},
+                             {"formulation", formulation_name(v.sim.formulation)},
+                             {"attitude", v.sim.attitude == AttitudeRep::Quaternion ? "quaternion" : "euler"},
+                             {"sample_dt_s", opt.sample_dt},
+                             {"t_stop_s", v.sim.t_stop_s},
+                             {"alt_stop_m", v.sim.alt_stop_m}};
+  if (opt.integrator == IntegratorKind::Cvode) {
+    settings["method"] = o.method;
+    settings["rtol"] = opt.cvode.rtol;
+    settings["atol"] = opt.cvode.atol;
+  } else {
+    settings["dt_burn_s"] = opt.rk4.dt_burn;
+    settings["dt_coast_s"] = opt.rk4.dt_coast;
+    settings["align_to_discontinuities"] = opt.integrator == IntegratorKind::Rk4 && opt.rk4.align;
+  }
+  j["settings"] = settings;
+  j["integrator"] = integrator_name(opt.integrator);
+  if (r.summary.listing_values)
+    j["legacy_note"] = "range_m = final XI, apogee_m = largest ALT above sea level, max_mach, max_qbar_pa: the "
+                       "1983 loop's own values, sampled at full steps (docs/legacy.md)";
+  if (r.summary.status == "solver_failure") {
+    nlohmann::json state;
+    const auto names = sys.layout().names();
+    for (std::size_t i = 0; i < names.size() && i < r.y_final.size(); ++i) state[names[i]] = r.y_final[i];
+    j["failure"] = {{"t_s", r.integration.t_final}, {"reason", r.summary.message}, {"last_good_state", state}};
+  }
+  return j;
+}
+
+std::vector<double> Flight::column(const std::string& name) const {
+  const std::size_t c = trajectory_column(name);
+  std::vector<double> out;
+  out.reserve(result.rows.size());
+  for (const auto& row : result.rows) out.push_back(row[c]);
+  return out;
+}
+
+Flight fly(const Vehicle& v, const FlyOptions& o) {
+  Flight f;
+  f.vehicle = v;
+  apply_fly_options(o, f.vehicle);
+  const RunOptions opt = run_options(o, f.vehicle);
+  const SixDof sys(f.vehicle);  // validates
+  f.result = simulate(sys, opt);
+  f.summary = run_summary_json(sys, o, opt, f.result);
+  return f;
+}
+
+}  // namespace balsim

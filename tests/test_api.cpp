@@ -1,0 +1,107 @@
+// The public API (include/balsim/balsim.hpp): VehicleSpec key paths, fly() against the CLI's
+// own files (one library behind both, so bit for bit), --version and `balsim plot`.
+#define BOOST_TEST_MODULE api
+#include <boost/test/unit_test.hpp>
+
+#include <filesystem>
+#include <string>
+
+#include "balsim/balsim.hpp"
+#include "balsim/io/output.hpp"
+#include "balsim/io/vehicle_loader.hpp"
+#include "balsim/io/vehicle_yaml.hpp"
+#include "cli_helpers.hpp"
+
+namespace fs = std::filesystem;
+using balsim::testing::run_balsim;
+using balsim::testing::slurp;
+
+namespace {
+const std::string kRobot9 = std::string(BALSIM_SOURCE_DIR) + "/vehicles/robot9.yaml";
+const std::string kMk66 = std::string(BALSIM_SOURCE_DIR) + "/vehicles/mk66.yaml";
+
+/// summary.json without the wall-clock times (the only fields two runs may differ in).
+nlohmann::json without_wall_times(nlohmann::json j) {
+  if (j.is_object()) {
+    j.erase("wall_time_s");
+    for (auto& [k, v] : j.items()) v = without_wall_times(v);
+  }
+  return j;
+}
+balsim::FlyOptions rtol(double r) {
+  balsim::FlyOptions o;
+  o.rtol = r;
+  return o;
+}
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(fly_gives_the_cli_files_bit_for_bit) {
+  const fs::path d = balsim::testing::fresh_dir("api", "cli");
+  BOOST_REQUIRE(run_balsim("run '" + kMk66 + "' --integrator rk4 --dt-burn 0.004 --output-dir '" + d.string() +
+                               "' -q",
+                           d / "log") == 0);
+  balsim::FlyOptions o;
+  o.integrator = "rk4";
+  o.dt_burn = 0.004;
+  const balsim::Flight f = balsim::fly(balsim::VehicleSpec::load(kMk66).vehicle(), o);
+  BOOST_TEST(balsim::trajectory_csv(f.result) == slurp(d / "trajectory.csv"));
+  BOOST_TEST(balsim::events_csv(f.result) == slurp(d / "events.csv"));
+  BOOST_TEST(without_wall_times(f.summary) == without_wall_times(nlohmann::json::parse(slurp(d / "summary.json"))));
+  BOOST_TEST(f.column("t").size() == f.result.rows.size());
+  BOOST_CHECK_THROW(f.column("no_such_column"), std::logic_error);
+}
+
+BOOST_AUTO_TEST_CASE(spec_without_overrides_is_the_loaded_vehicle) {
+  // The same flight from load_vehicle() and from VehicleSpec (same reader, same document).
+  const balsim::Flight a = balsim::fly(balsim::load_vehicle(kRobot9), rtol(1e-8));
+  const balsim::Flight b = balsim::fly(balsim::VehicleSpec::load(kRobot9).vehicle(), rtol(1e-8));
+  BOOST_TEST(a.result.rows == b.result.rows);
+  // A vehicle built in code: its document is the written YAML; without overrides it flies as given.
+  const balsim::VehicleSpec coded = balsim::VehicleSpec::from_vehicle(balsim::load_vehicle(kRobot9));
+  BOOST_TEST(balsim::fly(coded.vehicle(), rtol(1e-8)).result.rows == a.result.rows);
+  BOOST_TEST(coded.get("launch.elevation_deg").get<double>() == 80.0);  // robot9.yaml: elevation_deg: 80
+}
+
+BOOST_AUTO_TEST_CASE(set_and_get_by_key_path) {
+  balsim::VehicleSpec s = balsim::VehicleSpec::load(kRobot9);
+  BOOST_TEST(s.get("launch.elevation_deg").get<double>() == 80.0);  // the file's value
+  BOOST_TEST(s.get("stages[0].motor").get<std::string>() == "crv7");
+  balsim::VehicleSpec t = s;
+  t.set("launch.elevation_deg", 75.25);
+  BOOST_TEST(t.get("launch.elevation_deg").get<double>() == 75.25);
+  BOOST_TEST(s.get("launch.elevation_deg").get<double>() == 80.0);  // copies are independent
+  // The value reaches the Vehicle exactly (shortest round-trip text): 75.25 deg in radians.
+  BOOST_TEST(t.vehicle().launch.theta0_rad == balsim::deg_to_rad(75.25));
+  BOOST_TEST(t.overridden() == std::vector<std::string>{"launch.elevation_deg"});
+  BOOST_TEST(s.has("simulation.t_stop_s"));
+  BOOST_TEST(!s.has("simulation.nonsense"));
+  const auto keys = s.keys();
+  BOOST_TEST((std::find(keys.begin(), keys.end(), "stages[0].motor") != keys.end()));
+  for (const char* bad : {"", "a..b", "x[", "x[]", "x[1]y", "stages[99].motor", "name.sub"})
+    BOOST_CHECK_THROW(s.set(bad, 1), balsim::InputError);
+}
+
+BOOST_AUTO_TEST_CASE(errors_name_the_key_path) {
+  balsim::VehicleSpec s = balsim::VehicleSpec::load(kRobot9);
+  s.set("launch.elevation_deg", 200);
+  try {
+    (void)s.vehicle();
+    BOOST_FAIL("no InputError");
+  } catch (const balsim::InputError& e) {
+    BOOST_TEST(e.key() == "launch.elevation_deg");
+    BOOST_TEST(e.file() == kRobot9);
+  }
+  balsim::FlyOptions bad;
+  bad.integrator = "euler";
+  BOOST_CHECK_THROW(balsim::fly(balsim::load_vehicle(kRobot9), bad), balsim::InputError);
+}
+
+BOOST_AUTO_TEST_CASE(version_and_plot_command) {
+  const fs::path d = balsim::testing::fresh_dir("api", "plot");
+  BOOST_TEST(run_balsim("--version", d / "v") == 0);
+  BOOST_TEST(slurp(d / "v") == std::string("balsim ") + balsim::library_version() + "\n");
+  // Not a run's directory: bad input, exit 2, nothing written.
+  BOOST_TEST(run_balsim("plot '" + d.string() + "'", d / "log") == 2);
+  BOOST_TEST(slurp(d / "log").find("no trajectory.csv here") != std::string::npos);
+  BOOST_TEST(!fs::exists(d / "trajectory.png"));
+}
