@@ -77,6 +77,11 @@ std::optional<T> opt(const py::object& o) {
 PYBIND11_MODULE(balsim, m) {
   m.doc() = "balsim: six-degree-of-freedom trajectories of multistage ballistic rockets (docs/python.md)";
   m.attr("__version__") = balsim::library_version();
+  // pybind11's NumPy API table is a function-local static initialised on first use by importing
+  // numpy; first used by two threads at once (each flight ends by building arrays) one would hold
+  // the static's guard waiting for the GIL and the other the GIL waiting for the guard. Initialise
+  // it here, at import, where only one thread runs.
+  (void)py::array_t<double>(1);
 
   // balsim.InputError(ValueError) with the location; balsim.SolverFailure(RuntimeError) with the result.
   py::dict scope = m.attr("__dict__");

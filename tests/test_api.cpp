@@ -3,7 +3,9 @@
 #define BOOST_TEST_MODULE api
 #include <boost/test/unit_test.hpp>
 
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "balsim/balsim.hpp"
@@ -104,4 +106,22 @@ BOOST_AUTO_TEST_CASE(version_and_plot_command) {
   BOOST_TEST(run_balsim("plot '" + d.string() + "'", d / "log") == 2);
   BOOST_TEST(slurp(d / "log").find("no trajectory.csv here") != std::string::npos);
   BOOST_TEST(!fs::exists(d / "trajectory.png"));
+}
+
+BOOST_AUTO_TEST_CASE(run_plots_and_a_missing_matplotlib) {
+  const fs::path d = balsim::testing::fresh_dir("api", "plots");
+  const std::string run = "run '" + kMk66 + "' --t-stop 3 --output-dir '" + (d / "out").string() + "' -q --plots";
+  BOOST_REQUIRE(run_balsim(run, d / "log") == 0);
+  BOOST_TEST(fs::file_size(d / "out" / "trajectory.png") > 0u);
+  BOOST_TEST(fs::file_size(d / "out" / "flight.png") > 0u);
+  // A matplotlib that cannot be imported (a package of that name that raises ImportError, first on
+  // PYTHONPATH): the run still succeeds and says why there are no plots; `plot` exits 1.
+  fs::create_directories(d / "fake" / "matplotlib");
+  std::ofstream(d / "fake" / "matplotlib" / "__init__.py") << "raise ImportError('not installed (test)')\n";
+  ::setenv("PYTHONPATH", (d / "fake").c_str(), 1);
+  BOOST_TEST(run_balsim(run, d / "log2") == 0);
+  BOOST_TEST(slurp(d / "log2").find("plots not written: python3-matplotlib is missing") != std::string::npos);
+  BOOST_TEST(!fs::exists(d / "out" / "trajectory.png"));  // the stale plot was removed, not reported
+  BOOST_TEST(run_balsim("plot '" + (d / "out").string() + "'", d / "log3") == 1);
+  ::unsetenv("PYTHONPATH");
 }

@@ -8,6 +8,7 @@ import csv
 import json
 import os
 import subprocess
+import sys
 import threading
 
 import numpy as np
@@ -204,3 +205,14 @@ def test_deck_loads():
     r = balsim.run(v)
     assert r.ok
     assert "converted to YAML" in v.source
+
+
+def test_first_flights_in_two_threads_do_not_deadlock():
+    """The module's first arrays built by two threads at once (a fresh interpreter): this deadlocked
+    before NumPy's API table was initialised at import. A deadlock shows as the timeout."""
+    code = ("import threading, balsim\n"
+            "v = balsim.load(%r)\n"
+            "ts = [threading.Thread(target=balsim.run, args=(v,)) for _ in range(2)]\n"
+            "[t.start() for t in ts]; [t.join() for t in ts]\n" % MK66)
+    p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert p.returncode == 0, p.stderr
