@@ -107,37 +107,14 @@ void SixDof::evaluate_dynamics(double t, ConstVec y, const Branch& branch, Fligh
 }
 
 void SixDof::evaluate(double t, ConstVec y, const Branch& branch, FlightPoint& fp, Vec ydot,
-                      const LegacyPass& pass) const {
-  if (pass.block == nullptr) throw std::invalid_argument("SixDof::evaluate: LegacyPass without a block");
-  evaluate_impl(t, y, branch, fp, ydot, &pass);
-}
-
-FrozenBlock SixDof::block(double t, ConstVec y, double t_branch) const {
-  // Statements 300–331: WTSD, THR, LOMO, CDRAG for every stage at TIME, then WGHT, XCGT, XIX…
-  // and XIDX… from WTS (the propellant of this pass's state) and WTSD.
-  const StateLayout& S = layout_;
-  const std::size_t ns = S.n_stages;
-  const double tb = std::isnan(t_branch) ? t : t_branch;
-  FrozenBlock b;
-  b.t = t;
-  std::array<double, kMaxStages> mp{};
-  for (std::size_t i = 0; i < ns; ++i) mp[i] = std::max(0.0, y[S.m_prop + i]);
-  for (std::size_t i = 0; i < ns; ++i) b.flow_kgps[i] = propulsion_->stage_at(i, tb, t).flow_kgps;
-  mass_->evaluate(std::span<const double>(mp.data(), ns), std::span<const double>(b.flow_kgps.data(), ns), b.mass);
-  propulsion_->evaluate(tb, t, b.mass.cg_R, b.thrust, std::span<double>(b.flow_kgps.data(), ns));
-  for (std::size_t i = 0; i < ns; ++i) {
-    // 302/304: IF(TIME−TIG) <0 off; IF(TIME−TIG−TTHRT(L)·CTHRT) ≤ 0 on — both ends inclusive.
-    const double tig = propulsion_->ignition_time(i), tbo = propulsion_->burnout_time(i);
-    b.on[i] = !vehicle_.stages[i].failed && tb >= tig && tb <= tbo;
-    if (!b.on[i]) continue;
-    b.motor_on = true;                               // LOMO = 1
-    b.plume_drag = vehicle_.stages[i].plume_drag;    // CDRAG = TCCD(I): the last one wins
-  }
-  return b;
+                      const SuppliedTerms& terms) const {
+  if (terms.mass == nullptr || terms.thrust == nullptr || terms.flow_kgps == nullptr)
+    throw std::invalid_argument("SixDof::evaluate: SuppliedTerms without mass, thrust or flows");
+  evaluate_impl(t, y, branch, fp, ydot, &terms);
 }
 
 void SixDof::evaluate_impl(double t, ConstVec y, const Branch& branch, FlightPoint& fp, Vec ydot,
-                           const LegacyPass* legacy, bool rhs_only) const {
+                           const SuppliedTerms* supplied, bool rhs_only) const {
   const StateLayout& S = layout_;
   const Formulation form = vehicle_.sim.formulation;
   const bool nonrolling = form == Formulation::Nonrolling;
@@ -160,8 +137,9 @@ void SixDof::evaluate_impl(double t, ConstVec y, const Branch& branch, FlightPoi
     L_FI = dcm_BI(e_F);
   }
   const double sigma = S.has_roll ? y[S.roll] : 0.0;
-  // Legacy (statement 402): the listing evaluates every force in F_B' itself (A from PHI of F_B').
-  const bool rolled = nonrolling && legacy == nullptr;  // else F_F = F_B: L_BF = 1, products skipped
+  // Printed non-rolling form: every force evaluated in F_B' itself (attitude of F_B').
+  const bool printed = supplied != nullptr && supplied->printed_nonrolling;
+  const bool rolled = nonrolling && !printed;  // else F_F = F_B: L_BF = 1, products skipped
   const Mat3 L_BF = rolled ? roll_BBp(sigma) : Mat3::Identity();
 
   // --- body-frame quantities (the real, rolling body) ---
@@ -184,11 +162,10 @@ void SixDof::evaluate_impl(double t, ConstVec y, const Branch& branch, FlightPoi
   const std::size_t ns = S.n_stages;
   std::array<double, kMaxStages> mp{};
   for (std::size_t i = 0; i < ns; ++i) mp[i] = std::max(0.0, y[S.m_prop + i]);
-  if (legacy != nullptr) {
-    // GOTO (390,300,390,300), KUTTA: the block's values of the last block pass are reused.
-    fp.flow_kgps = legacy->block->flow_kgps;
-    fp.mass = legacy->block->mass;
-    fp.thrust = legacy->block->thrust;
+  if (supplied != nullptr) {
+    fp.flow_kgps = *supplied->flow_kgps;
+    fp.mass = *supplied->mass;
+    fp.thrust = *supplied->thrust;
   } else {
     propulsion_->flows(tb, t, std::span<double>(fp.flow_kgps.data(), ns));
     mass_->evaluate(std::span<const double>(mp.data(), ns), std::span<const double>(fp.flow_kgps.data(), ns),
@@ -198,13 +175,11 @@ void SixDof::evaluate_impl(double t, ConstVec y, const Branch& branch, FlightPoi
 
   // --- aerodynamics (2.4) ---
   AeroInput ai = aero_input(fp);
-  if (legacy != nullptr) {
-    // CDRAG = 1.0 on every pass (seed ~1399), = TCCD only inside the block; TCCL, TCCP unused.
-    ai.plume_drag = legacy->block_pass ? legacy->block->plume_drag : 1.0;
-    ai.plume_normal = 1.0;
-    ai.plume_cp = 1.0;
-    // 913: IPASS = 0 on the very first pass → α = β = 0 (ALFIN keeps its static 0); 912: ATAN.
-    ai.angles = legacy->first_pass ? AngleRule::Zero : AngleRule::ListingAtan;
+  if (supplied != nullptr) {
+    ai.plume_drag = supplied->plume_drag;
+    ai.plume_normal = supplied->plume_normal;
+    ai.plume_cp = supplied->plume_cp;
+    ai.angles = supplied->angles;
   }
   aero_.evaluate(ai, fp.aero);
 
@@ -245,8 +220,8 @@ void SixDof::evaluate_impl(double t, ConstVec y, const Branch& branch, FlightPoi
       const double Ixx = I(0, 0), Iyy = 0.5 * (I(1, 1) + I(2, 2));
       const double Ixxd = Id(0, 0), Iyyd = 0.5 * (Id(1, 1) + Id(2, 2));
       wdot.x() = (M_F.x() - Ixxd * p) / Ixx;                                 // (2.3,29a)
-      // Legacy: statement 402, QD = (TM − Q·XIDY)/XIY, RD = (TN − R·XIDY)/XIY: (2.3,29b–c) as printed.
-      const double gyro = legacy == nullptr ? Ixx * p : 0.0;
+      // Printed form: (2.3,29b–c) without the gyroscopic terms.
+      const double gyro = printed ? 0.0 : Ixx * p;
       wdot.y() = (M_F.y() - Iyyd * q - gyro * r) / Iyy;                      // (2.3,29b) + gyroscopic
       wdot.z() = (M_F.z() - Iyyd * r + gyro * q) / Iyy;                      // (2.3,29c) + gyroscopic
       break;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "balsim/error.hpp"
+#include "balsim/legacy/legacy_pass.hpp"
 #include "../integrators/integration_common.hpp"
 
 namespace balsim {
@@ -100,7 +101,7 @@ class LegacyLoop {
 // One derivative evaluation ("pass KUTTA": labels 4 … 230) at (c.time, c.y).
 void LegacyLoop::pass(PassState& c, bool block_pass, double tb, bool events) {
   if (block_pass) {  // GOTO (390,300,390,300), KUTTA → 300 on the passes after KUTTA = 2, 4
-    c.blk = sys_.block(c.time, c.y, tb);
+    c.blk = legacy_block(sys_, c.time, c.y, tb);
     for (std::size_t i = 0; i < S_.n_stages; ++i)
       if (events && c.blk.on[i] != c.on[i])
         pending_.push_back({c.time, c.y, c.mode, (c.blk.on[i] ? "ignition:" : "burnout:") + v_.stages[i].name});
@@ -113,7 +114,7 @@ void LegacyLoop::pass(PassState& c, bool block_pass, double tb, bool events) {
   b.t = tb;
   b.mode = static_cast<int>(rail ? LaunchMode::Sliding : LaunchMode::Free);
   const LegacyPass lp{&c.blk, c.first, block_pass || s_.plume_drag_every_pass};
-  sys_.evaluate(c.time, c.y, b, c.fp, c.ydot, lp);  // Sliding: PD = QD = RD = VD = WD = 0
+  evaluate_pass(sys_, c.time, c.y, b, c.fp, c.ydot, lp);  // Sliding: PD = QD = RD = VD = WD = 0
   c.first = false;
   ++tot_.passes;
   if (rail) {  // 202: UD = AMAX1(UD, 0.), V = VO, W = WO; P is not reset

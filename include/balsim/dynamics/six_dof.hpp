@@ -17,7 +17,7 @@
 //                 evaluated on the real body. Unlike the printed (2.3,29b–c), which drop them, the
 //                 gyroscopic terms ∓ I_xx p r', ± I_xx p q' are kept: ḣ + ω_B' × h = M with
 //                 h = (I_xx p, I_yy q', I_yy r'). So the three formulations agree on an axisymmetric
-//                 vehicle (tested); the 1983 form is available in the legacy loop only.
+//                 vehicle (tested); the printed form is SuppliedTerms::printed_nonrolling (legacy loop).
 // Kinematics: ṙ_I = L_BIᵀ v_B (2.3,19); attitude by quaternion q̇ = ½ q ⊗ (0, ω) or Euler rates
 // (2.3,20)/(2.3,31). Launcher constraint (2.7) per LaunchMode (physics/launcher.hpp).
 // Propellant: ṁ_prop,i = −flow_i(t) (2.5,4); flows are functions of t only (propulsion.hpp).
@@ -85,24 +85,18 @@ inline AeroInput aero_input(const FlightPoint& fp) noexcept {
   return ai;
 }
 
-/// What the 1983 main loop computes only in its thrust/mass block (listing statements 300–331,
-/// seed ~1419–1684) and then reuses on the next pass: thrust forces and moments, propellant
-/// flow, mass, cg, inertia tensor and its rate. See docs/legacy.md and SixDof::block().
-struct FrozenBlock {
-  double t = 0.0;                ///< TIME of the block pass [s]
-  MassProperties mass;           ///< from the propellant of the block pass's state
-  ThrustOutput thrust;           ///< about mass.cg_R; plume factors unused (see plume_drag)
-  std::array<double, kMaxStages> flow_kgps{};  ///< WTSD, frozen until the next block pass
-  std::array<bool, kMaxStages> on{};           ///< stage "on": TIG ≤ TIME ≤ TIG + CTHRT·τ_last (304)
-  bool motor_on = false;         ///< LOMO: any stage on (picks DEL2 at the next full step)
-  double plume_drag = 1.0;       ///< CDRAG = TCCD of the last stage on in list order (304)
-};
-
-/// Per-pass switches of a legacy-loop evaluation (SixDof::evaluate with a LegacyPass).
-struct LegacyPass {
-  const FrozenBlock* block = nullptr;  ///< required: the values of the last block pass
-  bool first_pass = false;  ///< IPASS = 0: α = β = α_fin = 0 (statements 913–914)
-  bool block_pass = false;  ///< the block ran on this pass: CDRAG = TCCD, else 1 (seed ~1399)
+/// Terms a caller supplies in place of what SixDof::evaluate() computes at (t, y): for a scheme
+/// that evaluates the same equations with some terms held from another point (the 1983 main
+/// loop, include/balsim/legacy/legacy_pass.hpp). SI units.
+struct SuppliedTerms {
+  const MassProperties* mass = nullptr;                  ///< required: mass, cg, inertia and its rate
+  const ThrustOutput* thrust = nullptr;                  ///< required: thrust force and moment about mass->cg_R
+  const std::array<double, kMaxStages>* flow_kgps = nullptr;  ///< required: propellant flow per stage
+  double plume_drag = 1.0, plume_normal = 1.0, plume_cp = 1.0;  ///< the aerodynamic plume factors
+  AngleRule angles = AngleRule::Atan2;                   ///< α, β rule of the aerodynamic model
+  /// Non-rolling only: forces evaluated in F_B' itself and (2.3,29b–c) as printed, without the
+  /// gyroscopic terms ∓ I_xx p r', ± I_xx p q'.
+  bool printed_nonrolling = false;
 };
 
 class SixDof final : public OdeSystem {
@@ -120,17 +114,11 @@ class SixDof final : public OdeSystem {
   /// functions' form; every other member equals evaluate()'s bit for bit).
   void evaluate_dynamics(double t, ConstVec y, const Branch& branch, FlightPoint& fp) const;
 
-  /// The legacy loop's evaluation (docs/legacy.md): mass properties, thrust and flows are
-  /// taken from `pass.block` instead of being computed at (t, y); α = ATAN(W/U) (statement
-  /// 912); CDRAG = TCCD only on block passes, TCCL and TCCP unused; the non-rolling
-  /// formulation uses the listing's equations (statement 402: forces in F_B', no gyroscopic
-  /// terms). `pass.block` must not be null (std::invalid_argument).
+  /// The same with mass properties, thrust and flows taken from `terms` instead of being
+  /// computed at (t, y), and its aerodynamic and non-rolling choices. A null mass, thrust or
+  /// flow pointer is a std::invalid_argument.
   void evaluate(double t, ConstVec y, const Branch& branch, FlightPoint& fp, Vec ydot,
-                const LegacyPass& pass) const;
-
-  /// The thrust/mass block at (t, y): flows and thrust on branch `t_branch` (NaN → t) at t,
-  /// mass properties from y's propellant (statements 300–331).
-  FrozenBlock block(double t, ConstVec y, double t_branch = std::numeric_limits<double>::quiet_NaN()) const;
+                const SuppliedTerms& terms) const;
 
   /// Initial state vector and launch mode (Held / Sliding / Free) from the vehicle's launch spec.
   std::vector<double> initial_state() const;
@@ -146,7 +134,7 @@ class SixDof final : public OdeSystem {
  private:
   /// rhs_only: output-only quantities (fp.euler) are skipped (rhs(), evaluate_dynamics()).
   void evaluate_impl(double t, ConstVec y, const Branch& branch, FlightPoint& fp, Vec ydot,
-                     const LegacyPass* legacy, bool rhs_only = false) const;
+                     const SuppliedTerms* supplied, bool rhs_only = false) const;
 
   Vehicle vehicle_;
   StateLayout layout_;

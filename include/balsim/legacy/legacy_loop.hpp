@@ -5,7 +5,7 @@
 // §1–2 explains; docs/legacy.md lists every behaviour reproduced and every one left out.
 //
 // It integrates the SAME right-hand side as the other integrators (SixDof), through
-// SixDof::block() and the LegacyPass overload of SixDof::evaluate(), the way the loop does:
+// legacy_block() and evaluate_pass() (legacy/legacy_pass.hpp), the way the loop does:
 //   * RUNK1 stages: X = SX + C1/2, SX + C2/2, SX + C3, SX + (C1 + C4 + 2(C2 + C3))/6 with
 //     C = XD·DELT; TIME += DELT/2 only before stages 2 and 4 (label 2), so the passes see
 //     k1: t_n, k2: t_n (!), k3: t_n + h/2, k4: t_n + h/2 (!).

@@ -1,0 +1,56 @@
+// balsim — one pass of the 1983 main loop (include/balsim/legacy/legacy_pass.hpp).
+#include "balsim/legacy/legacy_pass.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace balsim {
+
+FrozenBlock legacy_block(const SixDof& sys, double t, ConstVec y, double t_branch) {
+  // Statements 300–331: WTSD, THR, LOMO, CDRAG for every stage at TIME, then WGHT, XCGT, XIX…
+  // and XIDX… from WTS (the propellant of this pass's state) and WTSD.
+  const StateLayout& S = sys.layout();
+  const Propulsion& prop = sys.propulsion();
+  const Vehicle& v = sys.vehicle();
+  const std::size_t ns = S.n_stages;
+  const double tb = std::isnan(t_branch) ? t : t_branch;
+  FrozenBlock b;
+  b.t = t;
+  std::array<double, kMaxStages> mp{};
+  for (std::size_t i = 0; i < ns; ++i) mp[i] = std::max(0.0, y[S.m_prop + i]);
+  for (std::size_t i = 0; i < ns; ++i) b.flow_kgps[i] = prop.stage_at(i, tb, t).flow_kgps;
+  sys.mass_model().evaluate(std::span<const double>(mp.data(), ns),
+                            std::span<const double>(b.flow_kgps.data(), ns), b.mass);
+  prop.evaluate(tb, t, b.mass.cg_R, b.thrust, std::span<double>(b.flow_kgps.data(), ns));
+  for (std::size_t i = 0; i < ns; ++i) {
+    // 302/304: IF(TIME−TIG) <0 off; IF(TIME−TIG−TTHRT(L)·CTHRT) ≤ 0 on — both ends inclusive.
+    const double tig = prop.ignition_time(i), tbo = prop.burnout_time(i);
+    b.on[i] = !v.stages[i].failed && tb >= tig && tb <= tbo;
+    if (!b.on[i]) continue;
+    b.motor_on = true;                        // LOMO = 1
+    b.plume_drag = v.stages[i].plume_drag;    // CDRAG = TCCD(I): the last one wins
+  }
+  return b;
+}
+
+void evaluate_pass(const SixDof& sys, double t, ConstVec y, const Branch& branch, FlightPoint& fp,
+                   Vec ydot, const LegacyPass& pass) {
+  if (pass.block == nullptr) throw std::invalid_argument("evaluate_pass: LegacyPass without a block");
+  SuppliedTerms terms;
+  // GOTO (390,300,390,300), KUTTA: the block's values of the last block pass are reused.
+  terms.mass = &pass.block->mass;
+  terms.thrust = &pass.block->thrust;
+  terms.flow_kgps = &pass.block->flow_kgps;
+  // CDRAG = 1.0 on every pass (seed ~1399), = TCCD only inside the block; TCCL, TCCP unused.
+  terms.plume_drag = pass.block_pass ? pass.block->plume_drag : 1.0;
+  terms.plume_normal = 1.0;
+  terms.plume_cp = 1.0;
+  // 913: IPASS = 0 on the very first pass → α = β = 0 (ALFIN keeps its static 0); 912: ATAN.
+  terms.angles = pass.first_pass ? AngleRule::Zero : AngleRule::ListingAtan;
+  // Statement 402 (NOROL = 1): forces in F_B', QD = (TM − Q·XIDY)/XIY, RD = (TN − R·XIDY)/XIY.
+  terms.printed_nonrolling = true;
+  sys.evaluate(t, y, branch, fp, ydot, terms);
+}
+
+}  // namespace balsim
