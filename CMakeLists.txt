@@ -34,6 +34,13 @@ target_link_libraries(balsim PRIVATE balsim_core CLI11::CLI11)
 # The source tree (plotting scripts, shipped vehicles) for the CLI, tests and benchmarks only: the
 # library itself carries no build path.
 target_compile_definitions(balsim PRIVATE BALSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# Optional MPI for `balsim montecarlo` (src/cli/mpi_world.cpp); Debian: libopenmpi-dev.
+find_package(MPI COMPONENTS CXX QUIET)
+if(MPI_CXX_FOUND)
+  target_link_libraries(balsim PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(balsim PRIVATE BALSIM_HAVE_MPI)
+  set(BALSIM_HAVE_MPI ON)
+endif()
 
 enable_testing()
 add_subdirectory(tests)

@@ -8,7 +8,8 @@ cd "$(dirname "$0")/.."
 PKGS=(build-essential cmake pkg-config
       libsundials-dev libeigen3-dev libyaml-cpp-dev libboost-test-dev
       libcli11-dev nlohmann-json3-dev libfmt-dev libbenchmark-dev
-      python3-matplotlib python3-numpy)
+      python3-matplotlib python3-numpy
+      librandom123-dev libopenmpi-dev openmpi-bin)
 
 missing=()
 for p in "${PKGS[@]}"; do

@@ -17,6 +17,8 @@ int main(int argc, char** argv) {
   balsim::cli::register_deck_commands(app, commands);
   balsim::cli::register_converge(app, commands);
   balsim::cli::register_compare(app, commands);
+  balsim::cli::register_montecarlo(app, commands);
+  balsim::cli::register_envelope(app, commands);
 
   try {
     app.parse(argc, argv);

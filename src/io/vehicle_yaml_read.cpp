@@ -219,7 +219,8 @@ VehicleFile parse_vehicle_document(const YAML::Node& root, const std::string& so
              "aerodynamics, airframe, motors, stages, ...");
   MapReader top(ctx, root, YAML::Mark(), "", "",
                 {"format_version", "name", "simulation", "launch", "environment", "aerodynamics",
-                 "airframe", "payload", "motors", "stages", "observer", "cases"});
+                 "airframe", "payload", "motors", "stages", "observer", "cases",
+                 "dispersions"});  // dispersions: read by balsim montecarlo (io/dispersion_yaml.hpp)
   if (top.has("format_version") && top.integer("format_version", 1, "the integer 1") != 1)
     top.fail("format_version", "unsupported version; expected 1");
   VehicleFile out;

@@ -213,18 +213,21 @@ FlightResult simulate(const SixDof& sys, const RunOptions& opt) {
     last_y.assign(r.y.begin(), r.y.end());
     last_t = r.t;
     last_mode = r.mode;
+    if (!opt.record_rows && r.kind == RecordKind::Sample) return;
     FlightPoint fp;
     Branch b;  // rows show the value at t itself (right limit at a discontinuity)
     b.mode = r.mode;
     sys.evaluate(r.t, r.y, b, fp);
-    trajectory_row(fp, v, row);
-    res.rows.push_back(row);
-    res.row_state.emplace_back(r.y.begin(), r.y.end());
-    res.row_mode.push_back(r.mode);
-    res.row_event.push_back(r.kind == RecordKind::Event && r.event_name ? *r.event_name
+    if (opt.record_rows) {
+      trajectory_row(fp, v, row);
+      res.rows.push_back(row);
+      res.row_state.emplace_back(r.y.begin(), r.y.end());
+      res.row_mode.push_back(r.mode);
+      res.row_event.push_back(r.kind == RecordKind::Event && r.event_name ? *r.event_name
                             : r.kind == RecordKind::Initial                ? "start"
                             : r.kind == RecordKind::Final                  ? "end"
                                                                            : "");
+    }
     if (fp.aero.mach > sum.max_mach) { sum.max_mach = fp.aero.mach; sum.max_mach_time_s = r.t; }
     if (fp.aero.qbar > sum.max_qbar_pa) { sum.max_qbar_pa = fp.aero.qbar; sum.max_qbar_time_s = r.t; }
     if (fp.altitude_m > max_alt) { max_alt = fp.altitude_m; max_alt_t = r.t; }

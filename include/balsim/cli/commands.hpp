@@ -24,5 +24,7 @@ void register_run(CLI::App& app, Commands& out);          // src/cli/run.cpp
 void register_deck_commands(CLI::App& app, Commands& out);  // src/cli/deck_commands.cpp (import-deck)
 void register_converge(CLI::App& app, Commands& out);     // src/cli/converge.cpp
 void register_compare(CLI::App& app, Commands& out);      // src/cli/compare.cpp
+void register_montecarlo(CLI::App& app, Commands& out);   // src/cli/montecarlo.cpp
+void register_envelope(CLI::App& app, Commands& out);     // src/cli/envelope.cpp
 
 }  // namespace balsim::cli

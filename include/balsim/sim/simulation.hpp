@@ -28,6 +28,9 @@ struct RunOptions {
   Rk4Settings rk4{0.0, 0.0, true};  ///< dt_burn/dt_coast ≤ 0 → the vehicle file's DEL2/DEL1
   double sample_dt = 0.0;   ///< 0 → the vehicle file's sample_dt_s
   LegacySettings legacy;    ///< --integrator legacy; output_dt ≤ 0 → sample_dt
+  /// false → summary only: sample rows are neither evaluated nor kept (events, start and end
+  /// still are), for studies that need only FlightSummary. CVODE's steps do not depend on it.
+  bool record_rows = true;
 };
 
 /// One column of the trajectory table.

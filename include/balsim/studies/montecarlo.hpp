@@ -1,0 +1,74 @@
+// balsim — the Monte Carlo runner: samples.csv, resume, threads (docs/dispersion.md).
+//
+// samples.csv: one header line, then one line per sample:
+//   sample, status, <drawn values (draw_columns)>, <outcomes (outcome_columns)>, reason
+// numbers with 17 significant digits (they read back to the same doubles). While a run goes,
+// each finished sample is appended and flushed in completion order; at the end the file is
+// rewritten atomically in sample order, so that its final bytes do not depend on the thread
+// count, the process count or interruptions. --resume reads what is there (dropping a last line
+// that a kill cut short), flies only the missing samples and ends with the same file.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "balsim/model/vehicle.hpp"
+#include "balsim/sim/simulation.hpp"
+#include "balsim/studies/dispersion.hpp"
+#include "balsim/studies/flight_engine.hpp"
+
+namespace balsim::studies {
+
+struct Study {
+  DispersionSpec spec;
+  Vehicle nominal;        ///< the vehicle every sample perturbs (formulation already resolved)
+  RunOptions run;         ///< integrator settings of every flight
+  std::uint64_t seed = 1;
+  long samples = 0;
+  std::string formulation_note;  ///< non-empty when the formulation was changed (see fly_nominal)
+};
+
+/// Resolves the formulation: an 'axisymmetric' / 'nonrolling' vehicle whose dispersions break
+/// the symmetry flies every sample (and the nominal) with 'general' (the same equations with the
+/// full inertia tensor, SM 1081 (2.3,16–17)); the returned note says so ("" when unchanged).
+std::string resolve_formulation(Vehicle& nominal, const DispersionSpec& spec);
+
+/// The header line of samples.csv (no newline).
+std::string samples_header(const Study& s);
+/// One line of samples.csv for sample i (no newline): draws, flies and formats.
+std::string sample_line(const Study& s, const FlightEngine& engine, std::uint64_t i);
+
+/// Existing samples.csv content: lines by sample index (complete, well-formed lines only).
+struct Journal {
+  std::vector<std::string> lines;  ///< "" where missing; size = samples
+  long present = 0;
+  std::uintmax_t valid_bytes = 0;  ///< bytes up to the end of the last complete line
+};
+/// Reads `path` (which may not exist); InputError when its header differs from `header`.
+Journal read_journal(const std::filesystem::path& path, const std::string& header, long samples);
+
+struct RunnerOptions {
+  int threads = 1;
+  /// Called on the calling thread for every finished sample (its line, without newline).
+  std::function<void(std::uint64_t, const std::string&)> on_line;
+  /// Called on the calling thread between results (MPI polling); may be empty.
+  std::function<void()> poll;
+};
+
+/// Flies `indices` with `threads` worker threads; results are handed to on_line on the calling
+/// thread in completion order.
+void run_indices(const Study& s, const std::vector<std::uint64_t>& indices, const RunnerOptions& o);
+
+/// A parsed samples.csv.
+struct SampleTable {
+  std::vector<std::string> columns;            ///< header names (with units)
+  std::vector<std::vector<double>> values;     ///< per sample: every numeric column (status → 0/1 ok)
+  std::vector<std::string> status, reason;
+  std::size_t column(const std::string& name) const;  ///< std::out_of_range when absent
+};
+SampleTable parse_samples(const std::string& csv_text);
+
+}  // namespace balsim::studies

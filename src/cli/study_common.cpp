@@ -1,0 +1,81 @@
+// balsim — shared CLI parts of the dispersion studies (see study_common.hpp).
+#include "study_common.hpp"
+
+#include <fmt/format.h>
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <cerrno>
+#include <cstring>
+
+#include "balsim/error.hpp"
+#include "balsim/io/dispersion_yaml.hpp"
+#include "balsim/io/vehicle_yaml.hpp"
+
+extern char** environ;
+
+namespace balsim::cli {
+
+namespace fs = std::filesystem;
+
+void add_study_options(CLI::App& cmd, StudyInput& in) {
+  cmd.add_option("vehicle", in.vehicle, "Vehicle file (.yaml), normally with a `dispersions:` section")->required();
+  cmd.add_option("--dispersions", in.dispersions, "a YAML file whose `dispersions:` section is used instead");
+  cmd.add_option("--integrator", in.integrator, "cvode (default) | rk4")->check(CLI::IsMember({"cvode", "rk4"}));
+  cmd.add_option("--rtol", in.rtol, "CVODE relative tolerance (default 1e-8: impact error < 1 m, docs/dispersion.md)")
+      ->check(CLI::PositiveNumber);
+  cmd.add_option("--atol", in.atol, "CVODE absolute tolerance (default 1e-6)")->check(CLI::PositiveNumber);
+  cmd.add_option("--dt-burn", in.dt_burn, "rk4 step while a motor burns [s]")->check(CLI::PositiveNumber);
+  cmd.add_option("--dt-coast", in.dt_coast, "rk4 step otherwise [s]")->check(CLI::PositiveNumber);
+  cmd.add_flag("--no-plots", in.no_plots, "do not run the plot script");
+  cmd.add_option("--python", in.python, "Python with matplotlib (default /usr/bin/python3)");
+  cmd.add_option("--plot-script", in.plot_script, "plot script (default <source>/scripts/plot_footprint.py)");
+  cmd.add_flag("-q,--quiet", in.quiet, "no progress line and no summary");
+}
+
+LoadedStudy load_study(const StudyInput& in) {
+  LoadedStudy s;
+  const std::string text = read_text_file(in.vehicle);
+  const VehicleFile f = parse_vehicle_file(text, in.vehicle, fs::path(in.vehicle).parent_path().string());
+  if (!f.cases.empty())
+    throw InputError(in.vehicle, f.cases[0].line, 1, "cases",
+                     "a dispersion study flies the base vehicle; expected a file without `cases:`");
+  s.nominal = f.vehicle;
+  const std::string dtext = in.dispersions.empty() ? text : read_text_file(in.dispersions);
+  s.spec = parse_dispersions(dtext, in.dispersions.empty() ? in.vehicle : in.dispersions, s.nominal);
+  s.run.integrator = in.integrator == "rk4" ? IntegratorKind::Rk4 : IntegratorKind::Cvode;
+  // Study defaults (docs/dispersion.md, "Integrator settings"): rtol 1e-8, atol 1e-6 keep the
+  // robot9 and Mk66 impact points within 1 m of rtol 1e-12 (bench/bench_montecarlo.cpp measures it).
+  s.run.cvode.rtol = in.rtol.value_or(1e-8);
+  s.run.cvode.atol = in.atol.value_or(1e-6);
+  if (in.dt_burn) s.run.rk4.dt_burn = *in.dt_burn;
+  if (in.dt_coast) s.run.rk4.dt_coast = *in.dt_coast;
+  s.fingerprint = text + "\n--\n" + dtext + "\n--\n" +
+                  fmt::format("{} rtol={:.17g} atol={:.17g} dt_burn={:.17g} dt_coast={:.17g}", in.integrator,
+                              s.run.cvode.rtol, s.run.cvode.atol, s.run.rk4.dt_burn, s.run.rk4.dt_coast);
+  return s;
+}
+
+std::string run_python(const std::string& python, const std::string& script, const std::vector<std::string>& args) {
+  if (!fs::exists(script)) return "plot script " + script + " not found";
+  std::vector<std::string> all = {python, script};
+  all.insert(all.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& a : all) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  const int rc = posix_spawn(&pid, python.c_str(), nullptr, nullptr, argv.data(), environ);
+  if (rc != 0) return "cannot start " + python + ": " + std::strerror(rc);
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0)
+    if (errno != EINTR) return std::string("waitpid: ") + std::strerror(errno);
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    return fmt::format("{} {} exited with status {}", python, script, WIFEXITED(status) ? WEXITSTATUS(status) : -1);
+  return {};
+}
+
+std::string footprint_script(const StudyInput& in) {
+  return in.plot_script.empty() ? std::string(BALSIM_SOURCE_DIR) + "/scripts/plot_footprint.py" : in.plot_script;
+}
+
+}  // namespace balsim::cli

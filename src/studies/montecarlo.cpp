@@ -1,0 +1,215 @@
+// balsim — the Monte Carlo runner (see include/balsim/studies/montecarlo.hpp).
+#include "balsim/studies/montecarlo.hpp"
+
+#include <fmt/format.h>
+
+#include <atomic>
+#include <condition_variable>
+#include <cstdlib>
+#include <deque>
+#include <fstream>
+#include <mutex>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+#include "balsim/error.hpp"
+
+namespace balsim::studies {
+
+namespace {
+
+std::string csv_quote(const std::string& s) {
+  std::string q = "\"";
+  for (char c : s) {
+    if (c == '"') q += "\"\"";
+    else if (c == '\n' || c == '\r') q += ' ';
+    else q += c;
+  }
+  return q + "\"";
+}
+
+std::string number(double v) { return fmt::format("{:.17g}", v); }
+
+/// Splits one CSV line (quotes as csv_quote writes them).
+std::vector<std::string> split_csv(const std::string& line) {
+  std::vector<std::string> out;
+  std::string cur;
+  bool quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+        cur += '"';
+        ++i;
+      } else if (c == '"') {
+        quoted = false;
+      } else {
+        cur += c;
+      }
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      out.push_back(cur);
+      cur.clear();
+    } else {
+      cur += c;
+    }
+  }
+  out.push_back(cur);
+  return out;
+}
+
+}  // namespace
+
+std::string resolve_formulation(Vehicle& nominal, const DispersionSpec& spec) {
+  if (nominal.sim.formulation == Formulation::General || !breaks_symmetry(spec)) return "";
+  const char* was = nominal.sim.formulation == Formulation::Axisymmetric ? "axisymmetric" : "nonrolling";
+  nominal.sim.formulation = Formulation::General;
+  return fmt::format("the vehicle file's formulation '{}' needs an axisymmetric vehicle (SM 1081 A1.4.4) and the "
+                     "dispersions break that symmetry; every sample and the nominal fly 'general' (2.3,16-17)",
+                     was);
+}
+
+std::string samples_header(const Study& s) {
+  std::string h = "sample,status";
+  for (const auto& c : draw_columns(s.spec, s.nominal)) h += "," + c;
+  std::vector<std::string> names;
+  for (const auto& st : s.nominal.stages) names.push_back(st.name);
+  for (const auto& c : outcome_columns(names)) h += "," + c;
+  return h + ",reason";
+}
+
+std::string sample_line(const Study& s, const FlightEngine& engine, std::uint64_t i) {
+  const Draw d = draw_sample(s.spec, s.nominal, s.seed, i);
+  Outcome o;
+  try {
+    o = engine.fly(apply_draw(s.spec, s.nominal, d));
+  } catch (const InputError& e) {  // a drawn vehicle that is not valid: the sample's outcome
+    o.status = "invalid";
+    o.reason = std::string("the drawn vehicle is invalid: ") + e.what();
+    o.burnout_speed_mps.assign(s.nominal.stages.size(), std::numeric_limits<double>::quiet_NaN());
+  } catch (const std::exception& e) {
+    o.status = "invalid";
+    o.reason = e.what();
+    o.burnout_speed_mps.assign(s.nominal.stages.size(), std::numeric_limits<double>::quiet_NaN());
+  }
+  std::string line = std::to_string(i) + "," + o.status;
+  for (double v : d.values) line += "," + number(v);
+  for (double v : outcome_values(o)) line += "," + number(v);
+  return line + "," + csv_quote(o.reason);
+}
+
+Journal read_journal(const std::filesystem::path& path, const std::string& header, long samples) {
+  Journal j;
+  j.lines.assign(static_cast<std::size_t>(samples), "");
+  std::ifstream f(path, std::ios::binary);
+  if (!f) return j;
+  std::ostringstream ss;
+  ss << f.rdbuf();
+  const std::string text = ss.str();
+  std::size_t pos = 0;
+  bool first = true;
+  while (pos < text.size()) {
+    const std::size_t nl = text.find('\n', pos);
+    if (nl == std::string::npos) break;  // a last line cut short by a kill: dropped
+    const std::string line = text.substr(pos, nl - pos);
+    if (first) {
+      if (line != header)
+        throw InputError(path.string(), 1, 1, "",
+                         "--resume: the header of the existing samples.csv differs from this study's; expected "
+                         "the same vehicle, dispersions and outputs (or run without --resume)");
+      first = false;
+    } else {
+      const std::size_t comma = line.find(',');
+      char* end = nullptr;
+      const unsigned long long i = std::strtoull(line.c_str(), &end, 10);
+      if (comma == std::string::npos || end != line.c_str() + comma || i >= static_cast<unsigned long long>(samples))
+        throw InputError(path.string(), 0, 0, "", "--resume: a line that is not a sample of this study: '" +
+                                                      line.substr(0, 40) + "'");
+      if (j.lines[i].empty()) ++j.present;
+      j.lines[i] = line;
+    }
+    pos = nl + 1;
+    j.valid_bytes = pos;
+  }
+  return j;
+}
+
+void run_indices(const Study& s, const std::vector<std::uint64_t>& indices, const RunnerOptions& o) {
+  std::atomic<std::size_t> next{0};
+  std::mutex m;
+  std::condition_variable cv;
+  std::deque<std::pair<std::uint64_t, std::string>> done;
+  std::exception_ptr error;
+  int running = std::max(1, o.threads);
+  const auto worker = [&] {
+    try {
+      const FlightEngine engine(s.run, s.nominal.launch.psi0_rad);  // one per thread
+      for (std::size_t k; (k = next.fetch_add(1)) < indices.size();) {
+        std::string line = sample_line(s, engine, indices[k]);
+        const std::lock_guard<std::mutex> lock(m);
+        done.emplace_back(indices[k], std::move(line));
+        cv.notify_one();
+      }
+    } catch (...) {
+      const std::lock_guard<std::mutex> lock(m);
+      if (!error) error = std::current_exception();
+      next = indices.size();
+    }
+    const std::lock_guard<std::mutex> lock(m);
+    --running;
+    cv.notify_one();
+  };
+  std::vector<std::thread> pool;
+  const int n = std::max(1, o.threads);
+  for (int t = 0; t < n; ++t) pool.emplace_back(worker);
+  std::unique_lock<std::mutex> lock(m);
+  while (true) {
+    cv.wait_for(lock, std::chrono::milliseconds(o.poll ? 5 : 200), [&] { return !done.empty() || running == 0; });
+    while (!done.empty()) {
+      auto item = std::move(done.front());
+      done.pop_front();
+      lock.unlock();
+      o.on_line(item.first, item.second);
+      lock.lock();
+    }
+    if (o.poll) {
+      lock.unlock();
+      o.poll();
+      lock.lock();
+    }
+    if (running == 0 && done.empty()) break;
+  }
+  lock.unlock();
+  for (auto& t : pool) t.join();
+  if (error) std::rethrow_exception(error);
+}
+
+std::size_t SampleTable::column(const std::string& name) const {
+  for (std::size_t i = 0; i < columns.size(); ++i)
+    if (columns[i] == name) return i;
+  throw std::out_of_range("samples.csv has no column '" + name + "'");
+}
+
+SampleTable parse_samples(const std::string& text) {
+  SampleTable t;
+  std::istringstream in(text);
+  std::string line;
+  if (!std::getline(in, line)) return t;
+  t.columns = split_csv(line);
+  const std::size_t st = t.column("status"), rs = t.column("reason");
+  while (std::getline(in, line)) {
+    const auto f = split_csv(line);
+    if (f.size() != t.columns.size()) throw std::runtime_error("samples.csv: a line with the wrong number of fields");
+    std::vector<double> v(f.size(), std::numeric_limits<double>::quiet_NaN());
+    for (std::size_t c = 0; c < f.size(); ++c)
+      if (c != st && c != rs) v[c] = std::strtod(f[c].c_str(), nullptr);
+    t.values.push_back(std::move(v));
+    t.status.push_back(f[st]);
+    t.reason.push_back(f[rs]);
+  }
+  return t;
+}
+
+}  // namespace balsim::studies
