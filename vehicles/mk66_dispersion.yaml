@@ -95,9 +95,13 @@ dispersions:
     - {path: "motors.mk66.isp_s", normal: {sigma: 0.005}, apply: relative}
     - {path: "airframe.mass_kg", normal: {sigma: 0.01}, apply: relative}        # warhead/fuze mass
     - {path: "airframe.cg.x_m", normal: {sigma: 0.003}}
-    - {path: "airframe.cg.r_m", normal: {sigma: 0.0003, truncate_sigma: 3}}     # 0.3 mm radial cg
+    # A radius cannot be negative: radial offsets about the axis are a radius uniform in
+    # [0, 0.5 mm] at an angle uniform about the axis.
+    - {path: "airframe.cg.r_m", uniform: {low: 0, high: 0.0005}}
+    - {path: "airframe.cg.phi_deg", uniform: {low: 0, high: 360}}
     - {path: "stages[0].theta_deg", normal: {sigma: 0.1}}                       # thrust misalignment
-    - {path: "stages[0].thrust_point.r_m", normal: {sigma: 0.0002}}
+    - {path: "stages[0].thrust_point.r_m", uniform: {low: 0, high: 0.0003}}
+    - {path: "stages[0].thrust_point.phi_deg", uniform: {low: 0, high: 360}}
     - {path: "launch.elevation_deg", normal: {sigma: 0.15}}
     - {path: "launch.azimuth_deg", normal: {sigma: 0.15}}
     - {path: "launch.q_dps", normal: {sigma: 2.0}}                              # tip-off
