@@ -9,3 +9,7 @@ foreach(src ${BALSIM_TEST_SOURCES})
            WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(${name} PROPERTIES LABELS unit TIMEOUT 300)
 endforeach()
+# `balsim montecarlo` under mpirun is tested when the CLI was built with MPI.
+if(BALSIM_HAVE_MPI AND TARGET test_montecarlo_cli)
+  target_compile_definitions(test_montecarlo_cli PRIVATE BALSIM_HAVE_MPI)
+endif()

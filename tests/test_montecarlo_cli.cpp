@@ -1,0 +1,138 @@
+// `balsim montecarlo` and `balsim envelope` as a user runs them: byte-identical samples.csv and
+// stats.json for 1 and 2 threads and (when built with MPI) 2 MPI ranks; kill -9 in the middle
+// and --resume giving the same files; bad input → exit 2 with nothing written; the envelope.
+#define BOOST_TEST_MODULE montecarlo_cli
+#include <boost/test/unit_test.hpp>
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_helpers.hpp"
+
+using namespace balsim::testing;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kVehicle = std::string(BALSIM_SOURCE_DIR) + "/vehicles/mk66_dispersion.yaml";
+// Loose tolerances keep the test fast; the files' identity does not depend on them.
+const std::string kStudy = "montecarlo '" + kVehicle + "' --samples 60 --seed 5 --rtol 1e-6 --atol 1e-4 --no-plots -q";
+
+std::size_t lines_of(const fs::path& p) {
+  const std::string s = slurp(p);
+  return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n'));
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(threads_ranks_and_resume_give_identical_files) {
+  const fs::path d = fresh_dir("mc", "repro");
+  BOOST_TEST_REQUIRE(run_balsim(kStudy + " --threads 1 --output-dir '" + (d / "t1").string() + "'", d / "t1.log") == 0);
+  BOOST_TEST_REQUIRE(run_balsim(kStudy + " --threads 2 --output-dir '" + (d / "t2").string() + "'", d / "t2.log") == 0);
+  const std::string ref = slurp(d / "t1" / "samples.csv");
+  BOOST_TEST(lines_of(d / "t1" / "samples.csv") == 61u);  // header + 60 samples
+  BOOST_TEST(ref == slurp(d / "t2" / "samples.csv"));
+  BOOST_TEST(slurp(d / "t1" / "stats.json") == slurp(d / "t2" / "stats.json"));
+  const auto st = nlohmann::json::parse(slurp(d / "t1" / "stats.json"));
+  BOOST_TEST(st["counts"]["ok"].get<long>() == 60);
+  BOOST_TEST(st["impact"]["ellipses"].size() == 4u);
+  BOOST_TEST(st.contains("formulation_note"));  // mk66 is axisymmetric; its dispersions are not
+
+  // kill -9 while samples are being appended, then --resume: the same final files.
+  const fs::path k = d / "killed";
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const std::string cmd = "exec '" + std::string(BALSIM_BINARY) + "' " + kStudy + " --threads 2 --output-dir '" +
+                            k.string() + "' > /dev/null 2>&1";
+    execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  std::size_t seen = 0;
+  for (int i = 0; i < 3000 && (seen = lines_of(k / "samples.csv")) < 12; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  kill(pid, SIGKILL);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  BOOST_TEST(WIFSIGNALED(status));  // really killed, not finished
+  const std::size_t before = lines_of(k / "samples.csv");
+  BOOST_TEST(before >= 12u);
+  BOOST_TEST(before < 61u);
+  BOOST_TEST_REQUIRE(run_balsim(kStudy + " --threads 1 --resume --output-dir '" + k.string() + "'", d / "r.log") == 0);
+  BOOST_TEST(ref == slurp(k / "samples.csv"));
+  BOOST_TEST(slurp(d / "t1" / "stats.json") == slurp(k / "stats.json"));
+  // A second --resume has nothing to fly and changes nothing.
+  BOOST_TEST_REQUIRE(run_balsim(kStudy + " --resume --output-dir '" + k.string() + "'", d / "r2.log") == 0);
+  BOOST_TEST(ref == slurp(k / "samples.csv"));
+
+#ifdef BALSIM_HAVE_MPI
+  const std::string mpi = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun -np 2 --oversubscribe '" +
+                          std::string(BALSIM_BINARY) + "' " + kStudy + " --threads 1 --output-dir '" +
+                          (d / "mpi").string() + "' > '" + (d / "mpi.log").string() + "' 2>&1";
+  BOOST_TEST_REQUIRE(std::system(mpi.c_str()) == 0);
+  BOOST_TEST(ref == slurp(d / "mpi" / "samples.csv"));
+  BOOST_TEST(slurp(d / "t1" / "stats.json") == slurp(d / "mpi" / "stats.json"));
+#endif
+  fs::remove_all(d);
+}
+
+BOOST_AUTO_TEST_CASE(bad_dispersion_input_exits_2_and_writes_nothing) {
+  const fs::path d = fresh_dir("mc", "bad");
+  const fs::path bad = d / "bad.yaml";
+  std::ofstream(bad) << "dispersions:\n  parameters:\n    - {path: launch.elevation_deg, normal: {sigma: -0.1}}\n";
+  const fs::path out = d / "out";
+  BOOST_TEST(run_balsim("montecarlo '" + kVehicle + "' -n 10 --dispersions '" + bad.string() + "' --output-dir '" +
+                            out.string() + "'", d / "log") == 2);
+  const std::string log = slurp(d / "log");
+  BOOST_TEST(log.find(bad.string() + ":3:") != std::string::npos);
+  BOOST_TEST(log.find("dispersions.parameters[0].normal.sigma") != std::string::npos);
+  BOOST_TEST(!fs::exists(out));
+  fs::remove_all(d);
+}
+
+BOOST_AUTO_TEST_CASE(failed_samples_are_recorded_and_excluded) {
+  // A thrust point radius drawn about 0 with a normal goes negative in about half the samples:
+  // those vehicles are invalid, recorded with the reason, counted and left out of the statistics.
+  const fs::path d = fresh_dir("mc", "invalid");
+  const fs::path f = d / "r.yaml";
+  std::ofstream(f) << "dispersions:\n  parameters:\n    - {path: \"stages[0].thrust_point.r_m\", normal: {sigma: 0.001}}\n";
+  BOOST_TEST_REQUIRE(run_balsim("montecarlo '" + kVehicle + "' -n 20 --rtol 1e-6 --atol 1e-4 --no-plots -q --dispersions '" +
+                                    f.string() + "' --output-dir '" + (d / "o").string() + "'", d / "log") == 0);
+  const auto st = nlohmann::json::parse(slurp(d / "o" / "stats.json"));
+  const long ok = st["counts"]["ok"].get<long>(), bad = st["counts"]["excluded"].get<long>();
+  BOOST_TEST(ok + bad == 20);
+  BOOST_TEST(bad > 0);
+  BOOST_TEST(st["outcomes"]["apogee [m]"]["n"].get<long>() == ok);
+  const std::string csv = slurp(d / "o" / "samples.csv");
+  BOOST_TEST(csv.find("invalid") != std::string::npos);
+  BOOST_TEST(csv.find("expected a radius >= 0") != std::string::npos);
+  fs::remove_all(d);
+}
+
+BOOST_AUTO_TEST_CASE(envelope_finds_the_maximum_range) {
+  // The Mk66's maximum range: near 39 deg (the validation note finds 7.88 km at 38.98 deg with
+  // the full tolerance); here the search must return a bracket no wider than its tolerance and a
+  // range no smaller than the 30 deg (nominal) and 45 deg flights.
+  const fs::path d = fresh_dir("mc", "env");
+  BOOST_TEST_REQUIRE(run_balsim("envelope '" + std::string(BALSIM_SOURCE_DIR) +
+                                    "/vehicles/mk66.yaml' --tolerance 0.05 --rtol 1e-6 --atol 1e-4 --no-plots -q "
+                                    "--output-dir '" + d.string() + "'", d / "log") == 0);
+  const auto e = nlohmann::json::parse(slurp(d / "envelope.json"));
+  const auto& m = e["max_range"];
+  BOOST_TEST(m["elevation_bracket_deg"][1].get<double>() - m["elevation_bracket_deg"][0].get<double>() <= 0.05);
+  BOOST_TEST(m["elevation_deg"].get<double>() > 35.0);
+  BOOST_TEST(m["elevation_deg"].get<double>() < 43.0);
+  BOOST_TEST(m["ground_range_m"].get<double>() >= e["nominal"]["ground_range_m"].get<double>());
+  BOOST_TEST(e["failure_modes"].size() == 5u);  // one stage: no ignition, burnout at 0/25/50/75 %
+  // Burning longer goes farther: 25 % < 50 % < 75 % < nominal ground range.
+  const auto gr = [&](int k) { return e["failure_modes"][k]["ground_range_m"].get<double>(); };
+  BOOST_TEST(gr(2) < gr(3));
+  BOOST_TEST(gr(3) < gr(4));
+  BOOST_TEST(gr(4) < e["nominal"]["ground_range_m"].get<double>());
+  fs::remove_all(d);
+}
