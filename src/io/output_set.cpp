@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <mutex>
 #include <cerrno>
 #include <csignal>
 #include <cstdio>
@@ -120,13 +121,22 @@ void install_cleanup_handlers() {
   sigaction(SIGTERM, &sa, nullptr);
 }
 
+// Threads of one study may write files at once: the registry is guarded by a mutex (the signal
+// handler only reads it, with the signals blocked while a thread changes it).
+std::mutex& registry_mutex() {
+  static std::mutex m;
+  return m;
+}
+
 void register_temporary(const std::string& path) {
   const SignalBlock block;
+  const std::lock_guard lock(registry_mutex());
   registry().push_back(path);
 }
 
 void unregister_temporary(const std::string& path) {
   const SignalBlock block;
+  const std::lock_guard lock(registry_mutex());
   auto& r = registry();
   const auto it = std::find(r.rbegin(), r.rend(), path);
   if (it != r.rend()) r.erase(std::next(it).base());
