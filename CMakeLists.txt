@@ -48,6 +48,13 @@ endforeach()
 set_source_files_properties(${CMAKE_SOURCE_DIR}/src/api/vehicle_spec.cpp PROPERTIES
                             COMPILE_DEFINITIONS BALSIM_LIBRARY_VERSION="${PROJECT_VERSION}")
 
+# Optional MPI for `balsim montecarlo` (src/cli/mpi_world.cpp); Debian: libopenmpi-dev.
+find_package(MPI COMPONENTS CXX QUIET)
+if(MPI_CXX_FOUND)
+  target_link_libraries(balsim PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(balsim PRIVATE BALSIM_HAVE_MPI)
+  set(BALSIM_HAVE_MPI ON)
+endif()
 
 enable_testing()
 add_subdirectory(tests)

@@ -25,9 +25,8 @@ write_basic_package_version_file(${CMAKE_BINARY_DIR}/balsimConfigVersion.cmake C
 install(FILES ${CMAKE_BINARY_DIR}/balsimConfig.cmake ${CMAKE_BINARY_DIR}/balsimConfigVersion.cmake
         DESTINATION ${BALSIM_CMAKE_DIR} COMPONENT dev)
 
-install(FILES ${CMAKE_SOURCE_DIR}/scripts/plot_run.py ${CMAKE_SOURCE_DIR}/scripts/plot_convergence.py
-              ${CMAKE_SOURCE_DIR}/scripts/plot_compare.py
-        DESTINATION ${CMAKE_INSTALL_DATADIR}/balsim/scripts COMPONENT runtime)
+file(GLOB BALSIM_PLOT_SCRIPTS ${CMAKE_SOURCE_DIR}/scripts/plot_*.py)
+install(PROGRAMS ${BALSIM_PLOT_SCRIPTS} DESTINATION ${CMAKE_INSTALL_DATADIR}/balsim/scripts COMPONENT runtime)
 install(DIRECTORY ${CMAKE_SOURCE_DIR}/vehicles/ DESTINATION ${CMAKE_INSTALL_DATADIR}/balsim/vehicles
         COMPONENT runtime)
 install(FILES ${CMAKE_SOURCE_DIR}/README.md DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT runtime)
@@ -48,7 +47,7 @@ set(CPACK_DEBIAN_RUNTIME_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_RUNTIME_PACKAGE_RECOMMENDS "python3, python3-matplotlib, python3-numpy")
 set(CPACK_DEBIAN_DEV_PACKAGE_NAME balsim-dev)
 set(CPACK_DEBIAN_DEV_PACKAGE_DEPENDS
-    "balsim (= ${PROJECT_VERSION}), libsundials-dev, libeigen3-dev, libyaml-cpp-dev, nlohmann-json3-dev, libfmt-dev")
+    "balsim (= ${PROJECT_VERSION}), libsundials-dev, libeigen3-dev, libyaml-cpp-dev, nlohmann-json3-dev, libfmt-dev, librandom123-dev")
 set(CPACK_DEBIAN_PYTHON_PACKAGE_NAME python3-balsim)
 set(CPACK_DEBIAN_PYTHON_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PYTHON_PACKAGE_DEPENDS "python3 (>= 3.11), python3 (<< 3.12), python3-numpy")
