@@ -3,7 +3,10 @@
 // content of summary.json. src/cli/run.cpp calls the same three functions, so the library and
 // the CLI give the same numbers and the same summary, bit for bit.
 #include "balsim/balsim.hpp"
+
+#include <tuple>
 #include "balsim/io/output.hpp"
+#include "balsim/io/run_limits.hpp"
 
 namespace balsim {
 
@@ -38,8 +41,10 @@ RunOptions run_options(const FlyOptions& o, const Vehicle& v) {
     throw InputError("integrator", "got '" + o.integrator + "'; expected cvode, rk4 or legacy");
   if (o.method != "adams" && o.method != "bdf")
     throw InputError("method", "got '" + o.method + "'; expected adams or bdf");
-  for (const auto& [name, x] : {std::pair{"rtol", o.rtol}, std::pair{"atol", o.atol}})
-    if (x && !(*x > 0.0)) throw InputError(name, "got " + message_number(*x) + "; expected a number > 0");
+  // The CLI's bounds (balsim/io/run_limits.hpp).
+  for (const auto& [name, x, hi] : {std::tuple{"rtol", o.rtol, kMaxRtol}, std::tuple{"atol", o.atol, kMaxAtol}})
+    if (x && !(*x > 0.0 && *x <= hi))
+      throw InputError(name, "got " + message_number(*x) + "; expected a number > 0 and <= " + message_number(hi));
   if (o.max_steps && *o.max_steps <= 0) throw InputError("max_steps", "must be > 0");
   RunOptions opt;
   opt.integrator = o.integrator == "rk4"      ? IntegratorKind::Rk4
@@ -104,6 +109,7 @@ Flight fly(const Vehicle& v, const FlyOptions& o) {
   Flight f;
   f.vehicle = v;
   apply_fly_options(o, f.vehicle);
+  check_run_limits(f.vehicle.sim);  // as `balsim run` checks its options' t_stop, sample_dt, steps
   const RunOptions opt = run_options(o, f.vehicle);
   const SixDof sys(f.vehicle);  // validates
   f.result = simulate(sys, opt);
