@@ -6,3 +6,8 @@
 add_executable(bench_balsim bench_balsim.cpp)
 target_link_libraries(bench_balsim PRIVATE balsim_core benchmark::benchmark)
 target_compile_definitions(bench_balsim PRIVATE BALSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# Samples per second of the whole `balsim montecarlo` pipeline (1 and 2 threads), and the
+# impact-point error of the study settings:  build/bench/bench_montecarlo --impact-error
+add_executable(bench_montecarlo bench_montecarlo.cpp)
+target_link_libraries(bench_montecarlo PRIVATE balsim_core benchmark::benchmark)
+target_compile_definitions(bench_montecarlo PRIVATE BALSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

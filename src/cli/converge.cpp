@@ -4,11 +4,6 @@
 // PNG plots (scripts/plot_convergence.py, Debian's /usr/bin/python3 + matplotlib).
 #include <fmt/format.h>
 
-#include <spawn.h>
-#include <sys/wait.h>
-
-#include <cerrno>
-#include <cstring>
 #include <filesystem>
 #include <iostream>
 
@@ -17,8 +12,7 @@
 #include "balsim/io/output.hpp"
 #include "balsim/io/vehicle_loader.hpp"
 #include "balsim/sim/convergence.hpp"
-
-extern char** environ;
+#include "python_script.hpp"
 
 namespace balsim::cli {
 
@@ -53,19 +47,7 @@ std::string run_plot_script(const std::string& python, const std::string& script
     std::error_code ec;
     fs::remove(dir / p, ec);  // so that a stale plot is never reported as written
   }
-  std::vector<std::string> args = {python, script, csv.string(), dir.string()};
-  std::vector<char*> argv;
-  for (auto& s : args) argv.push_back(s.data());
-  argv.push_back(nullptr);
-  pid_t pid = 0;
-  const int rc = posix_spawn(&pid, python.c_str(), nullptr, nullptr, argv.data(), environ);
-  if (rc != 0) return "cannot start " + python + ": " + std::strerror(rc);
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0)
-    if (errno != EINTR) return std::string("waitpid: ") + std::strerror(errno);
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
-    return fmt::format("{} {} exited with status {}", python, script,
-                       WIFEXITED(status) ? WEXITSTATUS(status) : -1);
+  if (std::string problem = run_python(python, script, {csv.string(), dir.string()}); !problem.empty()) return problem;
   for (const char* p : kPlots)
     if (!fs::exists(dir / p)) return std::string("the plot script did not write ") + p;
   return {};

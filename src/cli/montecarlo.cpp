@@ -186,7 +186,11 @@ int cmd_montecarlo(const McArgs& a) {
                              threads, mpi.size());
   }
   if (!a.in.no_plots) {
-    const std::string problem = run_python(a.in.python, footprint_script(a.in), {"montecarlo", dir.string()});
+    std::error_code ec;
+    for (const char* p : {"footprint.png", "histograms.png"}) fs::remove(dir / p, ec);  // never a stale plot
+    std::string problem = run_python(a.in.python, footprint_script(a.in), {"montecarlo", dir.string()});
+    for (const char* p : {"footprint.png", "histograms.png"})
+      if (problem.empty() && !fs::exists(dir / p)) problem = std::string("the plot script did not write ") + p;
     if (!problem.empty()) {
       std::fprintf(stderr, "balsim: warning: no plots: %s\n", problem.c_str());
       return 1;

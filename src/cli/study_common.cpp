@@ -2,17 +2,11 @@
 #include "study_common.hpp"
 
 #include <fmt/format.h>
-#include <spawn.h>
-#include <sys/wait.h>
 
-#include <cerrno>
-#include <cstring>
 
 #include "balsim/error.hpp"
 #include "balsim/io/dispersion_yaml.hpp"
 #include "balsim/io/vehicle_yaml.hpp"
-
-extern char** environ;
 
 namespace balsim::cli {
 
@@ -54,24 +48,6 @@ LoadedStudy load_study(const StudyInput& in) {
                   fmt::format("{} rtol={:.17g} atol={:.17g} dt_burn={:.17g} dt_coast={:.17g}", in.integrator,
                               s.run.cvode.rtol, s.run.cvode.atol, s.run.rk4.dt_burn, s.run.rk4.dt_coast);
   return s;
-}
-
-std::string run_python(const std::string& python, const std::string& script, const std::vector<std::string>& args) {
-  if (!fs::exists(script)) return "plot script " + script + " not found";
-  std::vector<std::string> all = {python, script};
-  all.insert(all.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (auto& a : all) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  pid_t pid = 0;
-  const int rc = posix_spawn(&pid, python.c_str(), nullptr, nullptr, argv.data(), environ);
-  if (rc != 0) return "cannot start " + python + ": " + std::strerror(rc);
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0)
-    if (errno != EINTR) return std::string("waitpid: ") + std::strerror(errno);
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
-    return fmt::format("{} {} exited with status {}", python, script, WIFEXITED(status) ? WEXITSTATUS(status) : -1);
-  return {};
 }
 
 std::string footprint_script(const StudyInput& in) {

@@ -11,6 +11,7 @@
 
 #include "balsim/sim/simulation.hpp"
 #include "balsim/studies/dispersion.hpp"
+#include "python_script.hpp"
 
 namespace balsim::cli {
 
@@ -33,8 +34,6 @@ struct LoadedStudy {
 /// Reads and checks everything (InputError → exit 2 before anything is written).
 LoadedStudy load_study(const StudyInput& in);
 
-/// Runs `python script args...`; "" on success, else the reason.
-std::string run_python(const std::string& python, const std::string& script, const std::vector<std::string>& args);
 /// The plot script (default <source>/scripts/plot_footprint.py).
 std::string footprint_script(const StudyInput& in);
 

@@ -152,14 +152,13 @@ Draw draw_sample(const DispersionSpec& s, const Vehicle& v, std::uint64_t seed, 
     const double x = applied(p, *ref->field, ref->angle, draw(p.dist, st));
     d.values.push_back(ref->angle ? x * kDeg : x);  // file units; apply_draw uses the exact x
   }
-  if (s.wind.scale) {
-    Stream st(seed, i, kWindScale);
-    d.values.push_back(draw(*s.wind.scale, st));
-  }
-  if (s.wind.rotation_deg) {
-    Stream st(seed, i, kWindRotation);
-    d.values.push_back(draw(*s.wind.rotation_deg, st));
-  }
+  const auto optional_draw = [&](const std::optional<Distribution>& dist, std::uint32_t stream) {
+    if (!dist) return;
+    Stream st(seed, i, stream);
+    d.values.push_back(draw(*dist, st));
+  };
+  optional_draw(s.wind.scale, kWindScale);
+  optional_draw(s.wind.rotation_deg, kWindRotation);
   const std::size_t L = wind_levels(s, v);
   if (L > 0) {  // first-order Gauss–Markov over the levels: e_k = ρ e_{k−1} + √(1−ρ²) σ z_k
     Stream st(seed, i, kWindLevels);
@@ -173,14 +172,8 @@ Draw draw_sample(const DispersionSpec& s, const Vehicle& v, std::uint64_t seed, 
       d.values.push_back(e2);
     }
   }
-  if (s.atmosphere.temperature_pct) {
-    Stream st(seed, i, kAtmT);
-    d.values.push_back(draw(*s.atmosphere.temperature_pct, st));
-  }
-  if (s.atmosphere.pressure_pct) {
-    Stream st(seed, i, kAtmP);
-    d.values.push_back(draw(*s.atmosphere.pressure_pct, st));
-  }
+  optional_draw(s.atmosphere.temperature_pct, kAtmT);
+  optional_draw(s.atmosphere.pressure_pct, kAtmP);
   for (const auto& f : s.failures) {
     Stream st(seed, i, kFailure + static_cast<std::uint32_t>(f.stage));
     const double u0 = st.uniform(0), u1 = st.uniform(1), u2 = st.uniform(2);
