@@ -124,9 +124,10 @@ def envelope(d, mcdir=None):
     m = env["max_range"]
     ax.plot([m["impact_y_m"]], [m["impact_x_m"]], "rD", ms=9,
             label="max range %.0f m (elevation %.2f deg)" % (m["ground_range_m"], m["elevation_deg"]))
-    n = env["nominal"]
-    ax.plot([n["impact_y_m"]], [n["impact_x_m"]], "k*", ms=12, label="nominal impact")
-    ax.plot([0], [0], "r^", ms=10, label="launcher")
+    if not mcdir:  # the footprint already marks them
+        n = env["nominal"]
+        ax.plot([n["impact_y_m"]], [n["impact_x_m"]], "k*", ms=12, label="nominal impact")
+        ax.plot([0], [0], "r^", ms=10, label="launcher")
     r = m["ground_range_m"]
     ax.plot([r * math.sin(2 * math.pi * k / 360) for k in range(361)],
             [r * math.cos(2 * math.pi * k / 360) for k in range(361)], "r:", lw=0.8, label="max ground range")

@@ -73,10 +73,10 @@ std::string resolve_formulation(Vehicle& nominal, const DispersionSpec& spec) {
 
 std::string samples_header(const Study& s) {
   std::string h = "sample,status";
-  for (const auto& c : draw_columns(s.spec, s.nominal)) h += "," + c;
+  for (const auto& c : draw_columns(s.spec, s.nominal)) h.append(",").append(c);
   std::vector<std::string> names;
   for (const auto& st : s.nominal.stages) names.push_back(st.name);
-  for (const auto& c : outcome_columns(names)) h += "," + c;
+  for (const auto& c : outcome_columns(names)) h.append(",").append(c);
   return h + ",reason";
 }
 
@@ -94,10 +94,12 @@ std::string sample_line(const Study& s, const FlightEngine& engine, std::uint64_
     o.reason = e.what();
     o.burnout_speed_mps.assign(s.nominal.stages.size(), std::numeric_limits<double>::quiet_NaN());
   }
-  std::string line = std::to_string(i) + "," + o.status;
-  for (double v : d.values) line += "," + number(v);
-  for (double v : outcome_values(o)) line += "," + number(v);
-  return line + "," + csv_quote(o.reason);
+  // Built with append: GCC 12 warns (-Wrestrict, a false positive) on "," + std::string.
+  std::string line = std::to_string(i);
+  line.append(",").append(o.status);
+  for (double v : d.values) line.append(",").append(number(v));
+  for (double v : outcome_values(o)) line.append(",").append(number(v));
+  return line.append(",").append(csv_quote(o.reason));
 }
 
 Journal read_journal(const std::filesystem::path& path, const std::string& header, long samples) {
