@@ -16,30 +16,65 @@ find_package(Boost REQUIRED COMPONENTS unit_test_framework)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(fmt REQUIRED)
+include(GNUInstallDirs)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 # No fused multiply-add contraction: keeps results identical between builds (legacy parity).
 add_compile_options(-ffp-contract=off)
 
+# Hardening builds (scripts/sanitize-and-fuzz.sh; docs/hardening.md):
+#   -DBALSIM_SANITIZE=address,undefined  every target compiled and linked with these sanitizers
+#   -DBALSIM_FUZZ=ON                     (clang) the libFuzzer targets of fuzz/, the library
+#                                        instrumented for them (-fsanitize=fuzzer-no-link)
+set(BALSIM_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined")
+option(BALSIM_FUZZ "Build the libFuzzer targets in fuzz/ (clang)" OFF)
+if(BALSIM_SANITIZE)
+  add_compile_options(-fsanitize=${BALSIM_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=${BALSIM_SANITIZE})
+endif()
+if(BALSIM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "BALSIM_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 file(GLOB_RECURSE BALSIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cpp)
 list(FILTER BALSIM_SOURCES EXCLUDE REGEX ".*/src/cli/.*")
 file(GLOB BALSIM_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cpp)
 add_library(balsim_core STATIC ${BALSIM_SOURCES})
-target_include_directories(balsim_core PUBLIC ${CMAKE_SOURCE_DIR}/include)
+add_library(balsim::balsim ALIAS balsim_core)
+target_include_directories(balsim_core PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include>
+                                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(balsim_core PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json fmt::fmt
                       PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial)
+# Position-independent so that the Python module (python/) can link it; installed as balsim::balsim.
+set_target_properties(balsim_core PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME balsim OUTPUT_NAME balsim)
 
 add_executable(balsim ${BALSIM_CLI_SOURCES})
 target_link_libraries(balsim PRIVATE balsim_core CLI11::CLI11)
-# The source tree (plotting scripts, shipped vehicles) for the CLI, tests and benchmarks only: the
-# library itself carries no build path.
-target_compile_definitions(balsim PRIVATE BALSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# The CLI finds its plotting scripts relative to its executable (src/cli/data_dir.cpp): installed,
+# PREFIX/bin/balsim → PREFIX/share/balsim; in the build tree, BUILD/balsim → BUILD/share/balsim,
+# links made here to the source tree's scripts/ and vehicles/.
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/share/balsim)
+foreach(d scripts vehicles)
+  if(NOT EXISTS ${CMAKE_BINARY_DIR}/share/balsim/${d})
+    file(CREATE_LINK ${CMAKE_SOURCE_DIR}/${d} ${CMAKE_BINARY_DIR}/share/balsim/${d} SYMBOLIC)
+  endif()
+endforeach()
+set_source_files_properties(${CMAKE_SOURCE_DIR}/src/api/vehicle_spec.cpp PROPERTIES
+                            COMPILE_DEFINITIONS BALSIM_LIBRARY_VERSION="${PROJECT_VERSION}")
+
 # Optional MPI for `balsim montecarlo` (src/cli/mpi_world.cpp); Debian: libopenmpi-dev.
 find_package(MPI COMPONENTS CXX QUIET)
 if(MPI_CXX_FOUND)
   target_link_libraries(balsim PRIVATE MPI::MPI_CXX)
   target_compile_definitions(balsim PRIVATE BALSIM_HAVE_MPI)
   set(BALSIM_HAVE_MPI ON)
+endif()
+
+if(BALSIM_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 enable_testing()
@@ -51,3 +86,7 @@ find_package(benchmark QUIET)
 if(benchmark_FOUND AND EXISTS ${CMAKE_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
 endif()
+if(EXISTS ${CMAKE_SOURCE_DIR}/python/CMakeLists.txt)
+  add_subdirectory(python)  # the Python module, when pybind11 and Python 3 are found
+endif()
+include(cmake/BalsimInstall.cmake)

@@ -13,9 +13,12 @@ import math
 import os
 import sys
 
-import matplotlib
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+try:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+except ImportError:  # exit 3: the CLI says python3-matplotlib is missing
+    sys.exit(3)
 
 
 def save(fig, path):

@@ -16,6 +16,7 @@
 #include "balsim/io/output.hpp"
 #include "balsim/io/vehicle_loader.hpp"
 #include "balsim/legacy/legacy_compare.hpp"
+#include "run_checks.hpp"
 
 namespace balsim::cli {
 
@@ -38,7 +39,7 @@ std::string shell_quote(const std::string& s) {
 /// Runs the plot script; returns a note for the terminal (empty when the PNG was written).
 std::string plot(const fs::path& csv, const fs::path& png, const std::string& title) {
   const fs::path python = "/usr/bin/python3";
-  const fs::path script = fs::path(BALSIM_SOURCE_DIR) / "scripts" / "plot_compare.py";
+  const fs::path script = script_path("plot_compare.py");
   if (!fs::exists(python)) return "compare.png not written: /usr/bin/python3 is missing";
   if (!fs::exists(script)) return "compare.png not written: " + script.string() + " is missing";
   const std::string cmd = shell_quote(python.string()) + " " + shell_quote(script.string()) + " " +
@@ -60,6 +61,12 @@ int cmd_compare(const CompareArgs& a) {
   if (a.dt_coast) o.dt_coast = *a.dt_coast;
   if (a.sample_dt) o.sample_dt = *a.sample_dt;
   if (a.rtol) o.ref_rtol = *a.rtol;
+  SimulationSpec limits = v.sim;  // the run limits (balsim/io/run_limits.hpp) on the options' values
+  if (a.dt_burn) limits.dt_burn_s = *a.dt_burn;
+  if (a.dt_coast) limits.dt_coast_s = *a.dt_coast;
+  if (a.sample_dt) limits.sample_dt_s = *a.sample_dt;
+  check_option_limits(limits, {{"simulation.t_stop_s", "--t-stop"}, {"simulation.dt_burn_s", "--dt-burn"},
+                               {"simulation.dt_coast_s", "--dt-coast"}, {"simulation.sample_dt_s", "--sample-dt"}});
   const LegacyComparison c = compare_legacy(sys, o);
 
   const fs::path dir = a.output_dir.empty() ? fs::path("out") / fs::path(a.vehicle).stem() / "compare" : fs::path(a.output_dir);

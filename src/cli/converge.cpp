@@ -12,7 +12,7 @@
 #include "balsim/io/output.hpp"
 #include "balsim/io/vehicle_loader.hpp"
 #include "balsim/sim/convergence.hpp"
-#include "python_script.hpp"
+#include "run_checks.hpp"
 
 namespace balsim::cli {
 
@@ -42,15 +42,7 @@ constexpr const char* kPlots[] = {"error_vs_step.png", "work_precision.png"};
 /// Runs `python script csv outdir`; returns "" on success, else the reason.
 std::string run_plot_script(const std::string& python, const std::string& script, const fs::path& csv,
                             const fs::path& dir) {
-  if (!fs::exists(script)) return "plot script " + script + " not found";
-  for (const char* p : kPlots) {
-    std::error_code ec;
-    fs::remove(dir / p, ec);  // so that a stale plot is never reported as written
-  }
-  if (std::string problem = run_python(python, script, {csv.string(), dir.string()}); !problem.empty()) return problem;
-  for (const char* p : kPlots)
-    if (!fs::exists(dir / p)) return std::string("the plot script did not write ") + p;
-  return {};
+  return run_python_script(python, script, {csv.string(), dir.string()}, dir, {std::begin(kPlots), std::end(kPlots)});
 }
 
 int cmd_converge(const ConvergeArgs& a) {
@@ -76,6 +68,12 @@ int cmd_converge(const ConvergeArgs& a) {
   s.reference_rtol = a.ref_rtol;
   s.cvode_method = a.method == "bdf" ? CvodeSettings::Method::Bdf : CvodeSettings::Method::Adams;
   if (a.sample_dt) s.sample_dt_s = *a.sample_dt;
+  SimulationSpec limits = v.sim;  // the run limits (balsim/io/run_limits.hpp) on the options' values
+  if (a.sample_dt) limits.sample_dt_s = *a.sample_dt;
+  for (double dt : s.dt_burn_s) limits.dt_burn_s = std::min(limits.dt_burn_s, dt);
+  if (a.dt_coast) limits.dt_coast_s = *a.dt_coast;
+  check_option_limits(limits, {{"simulation.t_stop_s", "--t-stop"}, {"simulation.dt_burn_s", "--dt"},
+                               {"simulation.dt_coast_s", "--dt-coast"}, {"simulation.sample_dt_s", "--sample-dt"}});
   std::vector<StudyMethod> fixed;
   bool sweep = false;
   for (const auto& name : a.methods) {
@@ -100,7 +98,7 @@ int cmd_converge(const ConvergeArgs& a) {
   validate(s);
   const fs::path dir = a.output_dir.empty() ? fs::path("out") / fs::path(a.vehicle).stem() / "converge" : fs::path(a.output_dir);
   const std::string script =
-      a.plot_script.empty() ? std::string(BALSIM_SOURCE_DIR) + "/scripts/plot_convergence.py" : a.plot_script;
+      a.plot_script.empty() ? script_path("plot_convergence.py").string() : a.plot_script;
 
   if (!a.quiet)
     s.progress = [&a](const std::string& msg) {
@@ -172,7 +170,7 @@ void register_converge(CLI::App& app, Commands& out) {
   cmd->add_option("--output-dir", a->output_dir, "where to write (default out/<file stem>/converge)");
   cmd->add_flag("--no-plots", a->no_plots, "do not run the plot script");
   cmd->add_option("--python", a->python, "Python interpreter for the plots (default /usr/bin/python3)");
-  cmd->add_option("--plot-script", a->plot_script, "plot script (default <source>/scripts/plot_convergence.py)");
+  cmd->add_option("--plot-script", a->plot_script, "plot script (default PREFIX/share/balsim/scripts/plot_convergence.py)");
   cmd->add_flag("-q,--quiet", a->quiet, "print nothing on success");
   cmd->add_flag("-v,--verbose", a->verbose, "print each run as it starts (stderr)");
   cmd->footer(

@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 
+#include "balsim/cli/commands.hpp"
 #include "balsim/error.hpp"
 #include "balsim/io/dispersion_yaml.hpp"
 #include "balsim/io/vehicle_yaml.hpp"
@@ -51,7 +52,7 @@ LoadedStudy load_study(const StudyInput& in) {
 }
 
 std::string footprint_script(const StudyInput& in) {
-  return in.plot_script.empty() ? std::string(BALSIM_SOURCE_DIR) + "/scripts/plot_footprint.py" : in.plot_script;
+  return in.plot_script.empty() ? script_path("plot_footprint.py").string() : in.plot_script;
 }
 
 }  // namespace balsim::cli

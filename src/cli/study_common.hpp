@@ -11,7 +11,6 @@
 
 #include "balsim/sim/simulation.hpp"
 #include "balsim/studies/dispersion.hpp"
-#include "python_script.hpp"
 
 namespace balsim::cli {
 
