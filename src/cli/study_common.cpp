@@ -24,7 +24,7 @@ void add_study_options(CLI::App& cmd, StudyInput& in) {
   cmd.add_option("--dt-coast", in.dt_coast, "rk4 step otherwise [s]")->check(CLI::PositiveNumber);
   cmd.add_flag("--no-plots", in.no_plots, "do not run the plot script");
   cmd.add_option("--python", in.python, "Python with matplotlib (default /usr/bin/python3)");
-  cmd.add_option("--plot-script", in.plot_script, "plot script (default <source>/scripts/plot_footprint.py)");
+  cmd.add_option("--plot-script", in.plot_script, "plot script (default scripts/plot_footprint.py of balsim's data directory)");
   cmd.add_flag("-q,--quiet", in.quiet, "no progress line and no summary");
 }
 

@@ -33,7 +33,7 @@ struct LoadedStudy {
 /// Reads and checks everything (InputError → exit 2 before anything is written).
 LoadedStudy load_study(const StudyInput& in);
 
-/// The plot script (default <source>/scripts/plot_footprint.py).
+/// The plot script (default script_path("plot_footprint.py")).
 std::string footprint_script(const StudyInput& in);
 
 }  // namespace balsim::cli
