@@ -19,7 +19,7 @@
 #include <sstream>
 
 #include "balsim/balsim.hpp"
-#include "balsim/io/deck.hpp"
+#include "balsim/legacy/deck.hpp"
 #include "balsim/io/vehicle_loader.hpp"
 #include "balsim/io/vehicle_yaml.hpp"
 #include "../io/vehicle_yaml_sections.hpp"

@@ -70,12 +70,28 @@ Entries override_entries(const std::string& file, const YAML::Node& map, const s
   return out;
 }
 
+/// New mapping nodes in the memory of the parsed document. yaml-cpp copies a node's whole memory
+/// (every node of the file) into each tree that a node of the file is inserted into, unless both
+/// already share it: merged trees made of fresh nodes would cost O(file) per case, O(N²) for N
+/// cases. The maps made here share the document's memory, so each case costs O(its own size).
+class MapMaker {
+ public:
+  explicit MapMaker(const YAML::Node& doc) : scratch_(YAML::NodeType::Sequence) { scratch_.push_back(doc); }
+  YAML::Node make() {
+    scratch_.push_back(YAML::Node(YAML::NodeType::Map));
+    return scratch_[scratch_.size() - 1];
+  }
+
+ private:
+  YAML::Node scratch_;
+};
+
 /// `base` (a mapping) with `over` merged in: keys in the base's order, then the keys only the
 /// case has; a key both give is merged again when both values are mappings, otherwise the
 /// case's value (and key node, so its location) replaces the base's. `skip` is left out of the base.
-YAML::Node merge(const std::string& file, const YAML::Node& base, const Entries& over, const std::string& path,
-                 const std::string& skip = "") {
-  YAML::Node out(YAML::NodeType::Map);
+YAML::Node merge(MapMaker& maps, const std::string& file, const YAML::Node& base, const Entries& over,
+                 const std::string& path, const std::string& skip = "") {
+  YAML::Node out = maps.make();
   std::vector<bool> used(over.size(), false);
   for (auto it = base.begin(); it != base.end(); ++it) {
     const YAML::Node bk = it->first;
@@ -90,7 +106,7 @@ YAML::Node merge(const std::string& file, const YAML::Node& base, const Entries&
     const auto& [ok, ov] = over[j];
     if (it->second.IsMap() && ov.IsMap()) {
       const std::string sub = path + "." + ok.Scalar();
-      out.force_insert(ok, merge(file, it->second, override_entries(file, ov, sub), sub));
+      out.force_insert(ok, merge(maps, file, it->second, override_entries(file, ov, sub), sub));
     } else {
       out.force_insert(ok, ov);
     }
@@ -122,7 +138,7 @@ void check_case_name(const std::string& file, const YAML::Node& name_node, const
 
 
 /// Case `index` of the parsed document `doc`, whose base file is `base`.
-VehicleFile case_of(const YAML::Node& doc, const VehicleFile& base, const std::string& text,
+VehicleFile case_of(MapMaker& maps, const YAML::Node& doc, const VehicleFile& base, const std::string& text,
                     const std::string& source_name, const std::string& base_dir, std::size_t index) {
   if (index >= base.cases.size())
     throw std::out_of_range("parse_vehicle_case: the file has " + std::to_string(base.cases.size()) +
@@ -147,7 +163,7 @@ VehicleFile case_of(const YAML::Node& doc, const VehicleFile& base, const std::s
                 "; expected name and sections to override: " + detail::join(kOverridable));
   }
   // Merge: the path given to merge() is only used in messages of nested override checks.
-  const YAML::Node merged = merge(source_name, doc, over, where, "cases");
+  const YAML::Node merged = merge(maps, source_name, doc, over, where, "cases");
 
   CaseScope scope;
   scope.where = where;
@@ -173,7 +189,8 @@ Vehicle parse_vehicle_case(const std::string& text, const std::string& source_na
   const YAML::Node doc = load_yaml_document(text, source_name);
   // The base file on its own: its own errors are reported as they are, and it gives the list.
   const VehicleFile base = parse_vehicle_document(doc, source_name, base_dir);
-  return case_of(doc, base, text, source_name, base_dir, index).vehicle;
+  MapMaker maps(doc);
+  return case_of(maps, doc, base, text, source_name, base_dir, index).vehicle;
 }
 
 std::vector<VehicleFile> parse_vehicle_cases(const std::string& text, const std::string& source_name,
@@ -182,8 +199,9 @@ std::vector<VehicleFile> parse_vehicle_cases(const std::string& text, const std:
   base = parse_vehicle_document(doc, source_name, base_dir);
   std::vector<VehicleFile> out;
   out.reserve(base.cases.size());
+  MapMaker maps(doc);
   for (std::size_t i = 0; i < base.cases.size(); ++i)
-    out.push_back(case_of(doc, base, text, source_name, base_dir, i));
+    out.push_back(case_of(maps, doc, base, text, source_name, base_dir, i));
   return out;
 }
 
