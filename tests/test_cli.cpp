@@ -115,7 +115,10 @@ BOOST_AUTO_TEST_CASE(fixed_step_failure_exits_3_and_keeps_rows_and_statistics) {
   // on the last completed step, exit 3, and keep its rows and its step counts.
   for (const std::string integ : {"rk4", "legacy"}) {
     const fs::path d = fresh_dir("fixedfail_" + integ);
-    const int rc = run("run '" + kSrc + "/vehicles/robot9.yaml' --integrator " + integ +
+    // The legacy loop with robot9's quaternion state (its default is the listing's Euler angles,
+    // which happen to survive these steps).
+    const std::string att = integ == "legacy" ? " --attitude quaternion" : "";
+    const int rc = run("run '" + kSrc + "/vehicles/robot9.yaml' --integrator " + integ + att +
                            " --dt-burn 0.1 --dt-coast 0.5 -q --output-dir '" + (d / "out").string() + "'",
                        (d / "log").string());
     BOOST_TEST(rc == 3, integ);

@@ -95,7 +95,7 @@ BOOST_AUTO_TEST_CASE(thrust_table_must_start_at_zero) {
 BOOST_AUTO_TEST_CASE(zero_or_negative_sizes_are_rejected) {
   bad("  mass_kg: 10", "  mass_kg: 0", "mass_kg", {"airframe.mass_kg", "got 0", "expected a mass > 0"});
   bad("    case_mass_kg: 2.0", "    case_mass_kg: -2.0", "case_mass_kg",
-      {"motors.m1.case_mass_kg", "expected a mass > 0"});
+      {"motors.m1.case_mass_kg", "expected a mass >= 0"});  // 0 is accepted (a motor without case)
   bad("    isp_s: 220", "    isp_s: 0", "isp_s", {"motors.m1.isp_s", "a specific impulse > 0"});
   bad("  reference_diameter_m: 0.1", "  reference_diameter_m: 0", "reference_diameter_m",
       {"aerodynamics.reference_diameter_m", "a diameter > 0"});

@@ -8,6 +8,7 @@
 #include "balsim/cli/commands.hpp"
 #include "balsim/error.hpp"
 #include "balsim/io/output.hpp"
+#include "balsim/legacy/listing1983.hpp"
 #include "balsim/legacy/tables.hpp"
 #include "balsim/io/vehicle_loader.hpp"
 #include "balsim/sim/error_estimate.hpp"
@@ -24,6 +25,7 @@ struct RunArgs {
   std::optional<long> max_steps;
   bool no_align = false;
   std::string formulation, attitude;
+  std::string physics;  // --physics balsim|listing1983; "": the vehicle file's
   std::string output_dir;
   bool quiet = false;
   int tables = -1;     // --tables N (OUTPU tables 1..N); -1: the deck's NCOUT, else none
@@ -60,8 +62,11 @@ void add_run_options(CLI::App& cmd, RunArgs& a) {
       ->check(CLI::PositiveNumber);
   cmd.add_option("--formulation", a.formulation, "general | axisymmetric | nonrolling (NOROL -1/0/1)")
       ->check(CLI::IsMember({"general", "axisymmetric", "nonrolling"}));
-  cmd.add_option("--attitude", a.attitude, "quaternion (default) | euler")
+  cmd.add_option("--attitude", a.attitude, "quaternion (default) | euler (default with --integrator legacy)")
       ->check(CLI::IsMember({"quaternion", "euler"}));
+  cmd.add_option("--physics", a.physics,
+                 "balsim (default) | listing1983: the 1983 listing's physics switches (docs/legacy.md §5)")
+      ->check(CLI::IsMember({"balsim", "listing1983"}));
   cmd.add_option("--output-dir", a.output_dir, "where to write the files (default out/<file stem>, e.g. out/robot9)");
   cmd.add_flag("-q,--quiet", a.quiet, "print nothing on success");
   cmd.add_option("--tables", a.tables,
@@ -89,6 +94,12 @@ void apply_overrides(const RunArgs& a, Vehicle& v) {
                         : a.formulation == "axisymmetric" ? Formulation::Axisymmetric
                                                           : Formulation::Nonrolling;
   if (!a.attitude.empty()) v.sim.attitude = a.attitude == "euler" ? AttitudeRep::Euler : AttitudeRep::Quaternion;
+  // The 1983 loop integrates the listing's Euler angles unless --attitude says otherwise.
+  else if (a.integrator == "legacy") v.sim.attitude = AttitudeRep::Euler;
+  if (a.physics == "listing1983") apply_listing1983(v);
+  else if (a.physics == "balsim" && v.listing.any())
+    throw InputError(v.source, 0, 0, "physics", "the vehicle file says physics: listing1983; "
+                     "--physics balsim cannot undo its data switches: remove the key instead");
   if (a.t_stop) v.sim.t_stop_s = *a.t_stop;
   if (a.sample_dt) v.sim.sample_dt_s = *a.sample_dt;
   if (a.dt_burn) v.sim.dt_burn_s = *a.dt_burn;
@@ -135,6 +146,7 @@ int run_case(const RunArgs& a, const Vehicle& v, const fs::path& dir, const Case
                              {"sample_dt_s", opt.sample_dt},
                              {"t_stop_s", v.sim.t_stop_s},
                              {"alt_stop_m", v.sim.alt_stop_m}};
+  if (v.listing.any()) settings["physics"] = v.listing == ListingPhysics::all() ? "listing1983" : "listing1983 (partial)";
   if (opt.integrator == IntegratorKind::Cvode) {
     settings["method"] = a.method;
     settings["rtol"] = opt.cvode.rtol;

@@ -25,10 +25,10 @@ Mat3 roll_BBp(double sigma) {
 SixDof::SixDof(const Vehicle& v)
     : vehicle_(v),
       layout_(StateLayout::make(v.sim.attitude, v.sim.formulation, v.stages.size())),
-      atmosphere_(v.atmosphere),
+      atmosphere_(v.atmosphere, v.listing),
       gravity_(v.gravity),
-      wind_(v.wind),
-      aero_(v.aero) {
+      wind_(v.wind, v.listing),
+      aero_(v.aero, v.listing) {
   validate(vehicle_);
   if (vehicle_.stages.size() > kMaxStages)
     throw InputError("stages", "at most " + std::to_string(kMaxStages) + " stages (A1.2 item 54)");

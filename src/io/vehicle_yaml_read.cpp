@@ -8,6 +8,7 @@
 #include "balsim/io/vehicle_yaml.hpp"
 #include "vehicle_yaml_sections.hpp"
 #include "yaml_reader.hpp"
+#include "balsim/legacy/listing1983.hpp"
 
 namespace balsim {
 
@@ -218,7 +219,7 @@ VehicleFile parse_vehicle_document(const YAML::Node& root, const std::string& so
              "the document is not a mapping; expected top-level keys name, launch, "
              "aerodynamics, airframe, motors, stages, ...");
   MapReader top(ctx, root, YAML::Mark(), "", "",
-                {"format_version", "name", "simulation", "launch", "environment", "aerodynamics",
+                {"format_version", "name", "physics", "simulation", "launch", "environment", "aerodynamics",
                  "airframe", "payload", "motors", "stages", "observer", "cases"});
   if (top.has("format_version") && top.integer("format_version", 1, "the integer 1") != 1)
     top.fail("format_version", "unsupported version; expected 1");
@@ -235,6 +236,8 @@ VehicleFile parse_vehicle_document(const YAML::Node& root, const std::string& so
   read_stages(top, v);
   read_observer(top, v.observer);
   out.cases = read_cases(top);
+  // physics: listing1983 — the 1983 listing's physics switches (docs/legacy.md §5).
+  if (top.choice("physics", {"balsim", "listing1983"}, 0) == 1) apply_listing1983(v);
   try {
     validate(v);
   } catch (const InputError& e) {

@@ -57,6 +57,7 @@ class LegacyLoop {
     check_step(dt_coast_, "legacy.dt_coast (DEL1)");
     check_step(delpt_, "legacy.output_dt (DELPT)");
     classic_ = s.stages == LegacySettings::Stages::Classic;
+    wrap_phi_ = v_.listing.wrap_phi && S_.attitude == AttitudeRep::Euler;
     aligned_ = classic_ && s.align;
     interpolated_ = s.end == LegacySettings::End::Interpolated;
     if (aligned_) disc_ = sys.propulsion().discontinuity_times();
@@ -86,7 +87,7 @@ class LegacyLoop {
   IntegrationResult res_;
   detail::Emitter out_;
   double dt_burn_, dt_coast_, delpt_;
-  bool classic_, aligned_, interpolated_;
+  bool classic_, aligned_, interpolated_, wrap_phi_;
   std::vector<double> disc_;
   std::size_t di_ = 0;
   std::vector<double> sx_, c1_, c2_, c3_, c4_, scratch_;
@@ -100,6 +101,8 @@ class LegacyLoop {
 
 // One derivative evaluation ("pass KUTTA": labels 4 … 230) at (c.time, c.y).
 void LegacyLoop::pass(PassState& c, bool block_pass, double tb, bool events) {
+  // Label 4: PHI = AMOD(PHI, 6.28318531) on every pass (listing switch wrap_phi; Euler angles).
+  if (wrap_phi_) c.y[S_.att] = std::fmod(c.y[S_.att], 6.28318531);
   if (block_pass) {  // GOTO (390,300,390,300), KUTTA → 300 on the passes after KUTTA = 2, 4
     c.blk = legacy_block(sys_, c.time, c.y, tb);
     for (std::size_t i = 0; i < S_.n_stages; ++i)

@@ -18,7 +18,9 @@ FrozenBlock legacy_block(const SixDof& sys, double t, ConstVec y, double t_branc
   FrozenBlock b;
   b.t = t;
   std::array<double, kMaxStages> mp{};
-  for (std::size_t i = 0; i < ns; ++i) mp[i] = std::max(0.0, y[S.m_prop + i]);
+  // WGHT = WGHT + WTS(I) (seed 1560): with the listing switch a negative WTS is weighed as it is.
+  const bool negative = v.listing.negative_propellant;
+  for (std::size_t i = 0; i < ns; ++i) mp[i] = negative ? y[S.m_prop + i] : std::max(0.0, y[S.m_prop + i]);
   for (std::size_t i = 0; i < ns; ++i) b.flow_kgps[i] = prop.stage_at(i, tb, t).flow_kgps;
   sys.mass_model().evaluate(std::span<const double>(mp.data(), ns),
                             std::span<const double>(b.flow_kgps.data(), ns), b.mass);

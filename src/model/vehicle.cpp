@@ -94,8 +94,9 @@ void check_motor(const MotorType& m, std::size_t i, const std::vector<MotorType>
   for (std::size_t j = 0; j < i; ++j)
     if (all[j].name == m.name)
       fail(k + ".name", "'" + m.name + "' is used twice; expected unique motor names");
-  positive(k + ".case_mass_kg", m.case_mass_kg, "a mass");
-  positive(k + ".propellant_mass_kg", m.propellant_mass_kg, "a mass");
+  // 0 is a vehicle the listing flies: no motor case, or a coasting (or burnt-out) motor.
+  non_negative(k + ".case_mass_kg", m.case_mass_kg, "a mass");
+  non_negative(k + ".propellant_mass_kg", m.propellant_mass_kg, "a mass");
   positive(k + ".isp_s", m.isp_s, "a specific impulse");
   positive(k + ".thrust_factor", m.thrust_factor, "a factor");
   positive(k + ".time_factor", m.time_factor, "a factor");
@@ -177,7 +178,8 @@ void validate(const Vehicle& v) {
   positive("simulation.dt_coast_s", s.dt_coast_s, "a step");
 
   const LaunchSpec& l = v.launch;
-  non_negative("launch.rail_length_m", l.rail_length_m, "a length");
+  // < 0: no launcher, even on the first pass of the legacy loop (the listing's SGUID < 0).
+  finite("launch.rail_length_m", l.rail_length_m);
   finite("launch.x_m", l.x0_m);
   finite("launch.y_m", l.y0_m);
   finite("launch.altitude_m", l.altitude_m);

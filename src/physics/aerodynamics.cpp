@@ -7,7 +7,8 @@
 
 namespace balsim {
 
-Aerodynamics::Aerodynamics(const AeroSpec& spec) : spec_(spec) {
+Aerodynamics::Aerodynamics(const AeroSpec& spec, const ListingPhysics& listing)
+    : spec_(spec), extrapolate_mach_(listing.table_extrapolation), fin_roll_arm_(!listing.no_fin_roll_arm) {
   if (spec_.cn_beta.empty()) spec_.cn_beta = spec_.cn_alpha;
   sin_pf_ = std::sin(spec_.pf_phi_rad);
   cos_pf_ = std::cos(spec_.pf_phi_rad);
@@ -44,7 +45,8 @@ void Aerodynamics::evaluate(const AeroInput& in, AeroOutput& out) const noexcept
     cd = s.cd[0]; cna = s.cn_alpha[0]; cnb = s.cn_beta[0]; xcp = s.xcp_m[0];
   } else {
     // One segment search serves all four columns; held constant beyond the table ends.
-    const double m = std::clamp(out.mach, s.mach.front(), s.mach.back());
+    // INTEQ (listing switch): the end segments extrapolated linearly.
+    const double m = extrapolate_mach_ ? out.mach : std::clamp(out.mach, s.mach.front(), s.mach.back());
     const std::size_t i = segment_index(s.mach, m);
     const double f = (m - s.mach[i]) / (s.mach[i + 1] - s.mach[i]);
     auto lerp = [&](const std::vector<double>& y) { return y[i] + f * (y[i + 1] - y[i]); };
@@ -76,7 +78,11 @@ void Aerodynamics::evaluate(const AeroInput& in, AeroOutput& out) const noexcept
     const double a_fin = angle(w_fin, u);                                    // (2.4,12)
     const Vec3 dF(0.0, qS * (cy_alpha_fin_ * a_fin + cy0_fin_), qS * (cz_alpha_fin_ * a_fin + cz0_fin_));
     const Vec3 r_fin = R_to_B(Vec3(s.pf_x_m, 0.0, 0.0) - in.cg_R);
-    M += r_fin.cross(dF);
+    Vec3 dM = r_fin.cross(dF);
+    // r_fin × ΔF has a roll part when the cg is off the axis; neither (2.4,13a) nor the listing
+    // (AL, seed 1708) has it: dropped with the listing switch.
+    if (!fin_roll_arm_) dM.x() = 0.0;
+    M += dM;
     F += dF;
   }
 

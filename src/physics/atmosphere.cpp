@@ -95,21 +95,29 @@ std::array<double, 2> us1976_tp(double h, std::array<double, 2>* slope = nullptr
 /// h·R at which (2.9,1) gives T = 0.
 constexpr double kLegacyZeroTHR_m = legacy1962::kT0_K / legacy1962::kLapse_Kpm;
 /// Geometric altitude at which (2.9,1) gives T = 0: solve h·rE/(h + rE) = T0/L for h.
-constexpr double kLegacyZeroT_m =
-    kLegacyZeroTHR_m * legacy1962::kRE_m / (legacy1962::kRE_m - kLegacyZeroTHR_m);
+constexpr double legacy_zero_t_m(double re_m) {
+  return kLegacyZeroTHR_m * re_m / (re_m - kLegacyZeroTHR_m);
+}
 
-/// (T, p) of (2.9,1–2) at h; with `slope`, also their d/dh (dT/dh = −0.0065·R², as d(h·R)/dh =
-/// R²; dp/dh = 5.255·p·(dT/dh)/T).
-std::array<double, 2> legacy_tp(double h, std::array<double, 2>* slope = nullptr) {
+// The listing's ATMOS constants (seed 2318–2332), exactly converted: RE = 20855531 ft,
+// RHO = 6.75976E-6·PN/TK slug/ft³ (PN in Pa), VS = 65.7688·√TK ft/s.
+constexpr double kListingRE_m = 20855531.0 * 0.3048;
+constexpr double kSlugPerFt3 = 14.593902937206 / (0.3048 * 0.3048 * 0.3048);  // slug/ft³ → kg/m³
+constexpr double kListingDensity = 6.75976e-6 * kSlugPerFt3;
+constexpr double kListingSound = 65.7688 * 0.3048;
+
+/// (T, p) of (2.9,1–2) at h with Earth radius re_m; with `slope`, also their d/dh (dT/dh =
+/// −0.0065·R², as d(h·R)/dh = R²; dp/dh = 5.255·p·(dT/dh)/T).
+std::array<double, 2> legacy_tp(double h, std::array<double, 2>* slope, double re_m, double zero_t_m) {
   if (!(h >= legacy1962::kMinAltitude_m))
     throw OutOfModelRange("Legacy1962 atmosphere: altitude " + message_number(h, 6) +
                             " m is below the valid range (>= -5000 m)");
-  const double R = legacy1962::kRE_m / (h + legacy1962::kRE_m);            // (2.9,5)
+  const double R = re_m / (h + re_m);                                      // (2.9,5)
   const double T = legacy1962::kT0_K - legacy1962::kLapse_Kpm * h * R;     // (2.9,1)
-  if (!(T > 0.0) || h >= kLegacyZeroT_m)
+  if (!(T > 0.0) || h >= zero_t_m)
     throw OutOfModelRange("Legacy1962 atmosphere: at altitude " + message_number(h, 6) +
                             " m the troposphere formula (2.9,1) gives T = " + message_number(T, 6) +
-                            " K; the model needs T > 0, i.e. h < " + message_number(kLegacyZeroT_m, 6) +
+                            " K; the model needs T > 0, i.e. h < " + message_number(zero_t_m, 6) +
                             " m");
   const double p = legacy1962::kP0_Pa * std::pow(T / legacy1962::kT0_K,
                                                  legacy1962::kExponent);   // (2.9,2)
@@ -153,8 +161,14 @@ double us1976::geopotential_m(double h_geometric_m) noexcept {
   return kR0_m * h_geometric_m / (kR0_m + h_geometric_m);
 }
 
-Atmosphere::Atmosphere(const AtmosphereSpec& spec)
+Atmosphere::Atmosphere(const AtmosphereSpec& spec, const ListingPhysics& listing)
     : model_(spec.model),
+      re_m_(listing.imperial_atmosphere ? kListingRE_m : legacy1962::kRE_m),
+      density_(listing.imperial_atmosphere ? kListingDensity : legacy1962::kDensity),
+      sound_(listing.imperial_atmosphere ? kListingSound : legacy1962::kSound),
+      zero_t_m_(legacy_zero_t_m(re_m_)),
+      p_by_t_(listing.pressure_by_temperature_deviation),
+      ex_(listing.table_extrapolation ? Extrapolation::Linear : Extrapolation::Clamp),
       dev_alt_m_(spec.dev_alt_m),
       dev_t_pct_(spec.dev_temperature_pct),
       dev_p_pct_(spec.dev_pressure_pct) {
@@ -167,26 +181,38 @@ AtmosphereState Atmosphere::from_tp(double T, double p) const {
   if (model_ == AtmosphereModel::US1976)
     return {T, p, p * us1976::kM0 / (us1976::kRstar * T),
             std::sqrt(us1976::kGamma * us1976::kRstar / us1976::kM0 * T)};
-  return {T, p, legacy1962::kDensity * p / T,                              // (2.9,4)
-          legacy1962::kSound * std::sqrt(T)};                              // (2.9,3)
+  return {T, p, density_ * p / T,                                          // (2.9,4)
+          sound_ * std::sqrt(T)};                                          // (2.9,3)
+}
+
+std::array<double, 2> Atmosphere::tp(double h, std::array<double, 2>* slope) const {
+  return model_ == AtmosphereModel::US1976 ? us1976_tp(h, slope) : legacy_tp(h, slope, re_m_, zero_t_m_);
+}
+
+double Atmosphere::dev_t(double h) const { return interpolate(dev_alt_m_, dev_t_pct_, h, ex_); }
+
+double Atmosphere::dev_p(double h) const {
+  // The listing's ATMOS: PN = PN*(1.+DT/100.) — the temperature column (seed 2325).
+  return interpolate(dev_alt_m_, p_by_t_ ? dev_t_pct_ : dev_p_pct_, h, ex_);
 }
 
 AtmosphereState Atmosphere::standard(double h) const {
-  const auto tp = model_ == AtmosphereModel::US1976 ? us1976_tp(h) : legacy_tp(h);
-  return from_tp(tp[0], tp[1]);
+  const auto s = tp(h);
+  return from_tp(s[0], s[1]);
 }
 
 AtmosphereGradient Atmosphere::gradient(double h) const {
   std::array<double, 2> d;
-  const auto tp = model_ == AtmosphereModel::US1976 ? us1976_tp(h, &d) : legacy_tp(h, &d);
-  const double T = tp[0], p = tp[1];
+  const auto s = tp(h, &d);
+  const double T = s[0], p = s[1];
   double fT = 1.0, fp = 1.0, dfT = 0.0, dfp = 0.0;
   if (!dev_alt_m_.empty()) {
-    fT = 1.0 + interpolate(dev_alt_m_, dev_t_pct_, h) / 100.0;
-    fp = 1.0 + interpolate(dev_alt_m_, dev_p_pct_, h) / 100.0;
-    if (h < dev_alt_m_.back()) {  // held constant from the last row up: slope 0 there
-      dfT = interpolate_slope(dev_alt_m_, dev_t_pct_, h) / 100.0;
-      dfp = interpolate_slope(dev_alt_m_, dev_p_pct_, h) / 100.0;
+    fT = 1.0 + dev_t(h) / 100.0;
+    fp = 1.0 + dev_p(h) / 100.0;
+    if (h < dev_alt_m_.back() || ex_ == Extrapolation::Linear) {  // Clamp: slope 0 from the last row up
+      const auto& pc = p_by_t_ ? dev_t_pct_ : dev_p_pct_;
+      dfT = interpolate_slope(dev_alt_m_, dev_t_pct_, h, ex_) / 100.0;
+      dfp = interpolate_slope(dev_alt_m_, pc, h, ex_) / 100.0;
     }
   }
   const AtmosphereState st = from_tp(T * fT, p * fp);
@@ -200,19 +226,20 @@ AtmosphereGradient Atmosphere::gradient(double h) const {
 }
 
 AtmosphereState Atmosphere::at(double h) const {
-  const auto tp = model_ == AtmosphereModel::US1976 ? us1976_tp(h) : legacy_tp(h);
-  if (dev_alt_m_.empty()) return from_tp(tp[0], tp[1]);
+  const auto s = tp(h);
+  if (dev_alt_m_.empty()) return from_tp(s[0], s[1]);
   // A1.2 items 76–79: percentage deviations, linear in altitude, held beyond the ends.
   // The 1983 ATMOS scales p by the temperature deviation (a coding error); here p is
-  // scaled by the pressure deviation, as the report states (A1.2 item 79).
-  const double dT = interpolate(dev_alt_m_, dev_t_pct_, h);
-  const double dp = interpolate(dev_alt_m_, dev_p_pct_, h);
-  return from_tp(tp[0] * (1.0 + dT / 100.0), tp[1] * (1.0 + dp / 100.0));
+  // scaled by the pressure deviation, as the report states (A1.2 item 79), unless the
+  // listing's switch says otherwise (dev_p).
+  const double dT = dev_t(h);
+  const double dp = dev_p(h);
+  return from_tp(s[0] * (1.0 + dT / 100.0), s[1] * (1.0 + dp / 100.0));
 }
 
 double Atmosphere::max_altitude_m() const {
   if (model_ == AtmosphereModel::US1976) return us1976::kMaxAltitude_m;
-  return kLegacyZeroT_m;
+  return zero_t_m_;
 }
 
 double Atmosphere::min_altitude_m() const {

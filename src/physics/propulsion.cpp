@@ -63,7 +63,9 @@ Propulsion::Propulsion(const Vehicle& v) {
     const MotorType& mt = v.motor_types[static_cast<std::size_t>(st.motor_type)];
 
     StageData s;
-    s.layout = expand_stage(st, stage_key(i));
+    Stage geom = st;  // listing: DTHR in the role of δ_TH, ATHR in that of θ_TH (seed 1237–1248)
+    if (v.listing.thrust_angles_swapped) std::swap(geom.thrust_theta_rad, geom.thrust_delta_rad);
+    s.layout = expand_stage(geom, stage_key(i));
     s.tau = mt.thrust.x;
     s.thrust = mt.thrust.y;
     const std::size_t n = s.tau.size();
@@ -80,6 +82,7 @@ Propulsion::Propulsion(const Vehicle& v) {
     s.isp_g0 = mt.isp_s * kIspG0;  // (2.5,4)
     s.m_loaded = mt.propellant_mass_kg;
     s.failed = st.failed;
+    s.offset_roll = !v.listing.no_thrust_offset_roll;
     s.plume_drag = st.plume_drag;
     s.plume_normal = st.plume_normal;
     s.plume_cp = st.plume_cp;
@@ -91,7 +94,8 @@ Propulsion::Propulsion(const Vehicle& v) {
       s.t_bo = s.t_ig + s.cthrt * s.tau.back();
       s.t_ex = kInf;
       const double target = s.m_loaded * s.isp_g0;  // table impulse that uses up the propellant
-      if (s.cum.back() > target) {
+      // Listing switch negative_propellant: WTSD follows the table, WTS may go negative (no t_ex).
+      if (s.cum.back() > target && !v.listing.negative_propellant) {
         // First segment whose end reaches the target: cum[k] ≤ target < cum[k+1] (cum is
         // non-decreasing since T ≥ 0). Solve cum[k] + T_k σ + ½ a σ² = target for σ ≥ 0 in the
         // cancellation-free form σ = 2c/(T_k + √(T_k² + 2ac)).
@@ -197,7 +201,9 @@ void Propulsion::evaluate(double t_branch, double t, const Eigen::Vector3d& cg_R
       const Eigen::Vector3d F = T * m.direction_B;                          // (A2,4)
       const Eigen::Vector3d r = R_to_B(m.thrust_point_R - cg_R);           // (A2,6), (A2,8)
       out.force_B += F;
-      out.moment_B += r.cross(F) + m.nozzle_torque_m * F;                 // (A2,7),(A2,9),(A2,5)
+      Eigen::Vector3d arm = r.cross(F);                                    // (A2,7), (A2,9)
+      if (!s.offset_roll) arm.x() = 0.0;  // listing: EML = THR·TORQL·CFX only (seed 1250, 1490)
+      out.moment_B += arm + m.nozzle_torque_m * F;                         // + (A2,5)
       out.thrust_N += std::abs(T);
     }
   }

@@ -49,28 +49,30 @@ bool all_zero(const WindSpec& s) {
 
 }  // namespace
 
-Wind::Wind(const WindSpec& spec)
+Wind::Wind(const WindSpec& spec, const ListingPhysics& listing)
     : alt_m_(checked(spec).alt_m),
       w1_(spec.w1_mps),
       w2_(spec.w2_mps),
       w3_(spec.w3_mps),
-      calm_(all_zero(spec)) {}
+      calm_(all_zero(spec)),
+      ex_(listing.table_extrapolation ? Extrapolation::Linear : Extrapolation::Clamp) {}
 
 Eigen::Vector3d Wind::at_I(double h) const {
   if (!std::isfinite(h))
     throw std::domain_error("wind: altitude " + message_number(h) + " m is not a finite number");
   if (calm_) return Eigen::Vector3d::Zero();
   // §2.8: linear in altitude, ends held (Extrapolation::Clamp).
-  return {interpolate(alt_m_, w1_, h), interpolate(alt_m_, w2_, h),
-          interpolate(alt_m_, w3_, h)};
+  return {interpolate(alt_m_, w1_, h, ex_), interpolate(alt_m_, w2_, h, ex_),
+          interpolate(alt_m_, w3_, h, ex_)};
 }
 
 Eigen::Vector3d Wind::slope_I(double h) const {
   if (!std::isfinite(h))
     throw std::domain_error("wind: altitude " + message_number(h) + " m is not a finite number");
-  if (calm_ || alt_m_.size() < 2 || h < alt_m_.front() || h >= alt_m_.back()) return Eigen::Vector3d::Zero();
-  return {interpolate_slope(alt_m_, w1_, h), interpolate_slope(alt_m_, w2_, h),
-          interpolate_slope(alt_m_, w3_, h)};
+  if (calm_ || alt_m_.size() < 2) return Eigen::Vector3d::Zero();
+  if (ex_ == Extrapolation::Clamp && (h < alt_m_.front() || h >= alt_m_.back())) return Eigen::Vector3d::Zero();
+  return {interpolate_slope(alt_m_, w1_, h, ex_), interpolate_slope(alt_m_, w2_, h, ex_),
+          interpolate_slope(alt_m_, w3_, h, ex_)};
 }
 
 Eigen::Vector3d airspeed_B(const Eigen::Matrix3d& L_BI, const Eigen::Vector3d& v_ground_B,

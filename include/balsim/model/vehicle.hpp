@@ -17,6 +17,8 @@
 #include <string>
 #include <vector>
 
+#include "balsim/legacy/listing_physics.hpp"
+
 namespace balsim {
 
 /// Equations-of-motion formulation (A1.2 item 1, NOROL).
@@ -190,6 +192,9 @@ struct Vehicle {
   std::vector<MotorType> motor_types;
   std::vector<Stage> stages;
   ObserverSpec observer;
+  /// The 1983 listing's physics switches (`physics: listing1983`, legacy/listing1983.hpp);
+  /// all off: balsim's physics.
+  ListingPhysics listing;
 };
 
 /// Standard gravity used in the definition of specific impulse (ṁ = T/(Isp g0)).

@@ -48,7 +48,10 @@ struct AeroOutput {
 
 class Aerodynamics {
  public:
-  explicit Aerodynamics(const AeroSpec& spec);
+  /// listing: table_extrapolation (the Mach table extrapolated linearly beyond its ends, INTEQ)
+  /// and no_fin_roll_arm (the pseudo-fin force has no roll moment about the cg), the 1983
+  /// listing's switches (legacy/listing_physics.hpp).
+  explicit Aerodynamics(const AeroSpec& spec, const ListingPhysics& listing = {});
   void evaluate(const AeroInput& in, AeroOutput& out) const noexcept;
   /// True when the pseudo fin contributes (C_Lα,fin ≠ 0).
   bool has_pseudo_fin() const noexcept { return spec_.pf_cl_alpha != 0.0; }
@@ -57,6 +60,7 @@ class Aerodynamics {
  private:
   AeroSpec spec_;
   double cy_alpha_fin_, cz_alpha_fin_, cy0_fin_, cz0_fin_, sin_pf_, cos_pf_;
+  bool extrapolate_mach_ = false, fin_roll_arm_ = true;
 };
 
 }  // namespace balsim

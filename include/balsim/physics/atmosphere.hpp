@@ -41,6 +41,9 @@
 #pragma once
 
 #include "balsim/model/vehicle.hpp"
+#include "balsim/physics/table.hpp"
+
+#include <array>
 
 #include <vector>
 
@@ -98,7 +101,10 @@ class Atmosphere {
  public:
   /// Validates the deviation tables (equal lengths, strictly increasing finite altitudes,
   /// finite percentages > −100); throws InputError naming the offending field.
-  explicit Atmosphere(const AtmosphereSpec& spec);
+  /// `listing`: the 1983 ATMOS switches (legacy/listing_physics.hpp): imperial_atmosphere (the
+  /// Legacy1962 formulas with RE = 20855531 ft, ρ = 6.75976e-6·p/T slug/ft³, a = 65.7688·√T
+  /// ft/s, exactly converted), pressure_by_temperature_deviation, table_extrapolation.
+  explicit Atmosphere(const AtmosphereSpec& spec, const ListingPhysics& listing = {});
 
   /// State at geometric altitude h_asl_m [m], with the deviations applied.
   /// Throws std::domain_error outside [min_altitude_m(), max_altitude_m()] (see header).
@@ -120,8 +126,14 @@ class Atmosphere {
 
  private:
   AtmosphereState from_tp(double T_K, double p_Pa) const;
+  std::array<double, 2> tp(double h, std::array<double, 2>* slope = nullptr) const;
+  double dev_t(double h) const;
+  double dev_p(double h) const;
 
   AtmosphereModel model_;
+  double re_m_, density_, sound_, zero_t_m_;  ///< Legacy1962 constants (the report's or the listing's)
+  bool p_by_t_ = false;
+  Extrapolation ex_ = Extrapolation::Clamp;
   std::vector<double> dev_alt_m_, dev_t_pct_, dev_p_pct_;
 };
 

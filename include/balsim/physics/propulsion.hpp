@@ -133,6 +133,7 @@ class Propulsion {
     double t_ig = 0.0, t_bo = 0.0, t_ex = 0.0;
     double plume_drag = 1.0, plume_normal = 1.0, plume_cp = 1.0;
     bool failed = false;
+    bool offset_roll = true;         ///< (A2,9a) roll moment of the thrust point's arm
   };
   const StageData& at(std::size_t i) const;
   /// Table thrust of stage s on the branch t_branch, evaluated at t; false if not burning.

@@ -18,6 +18,7 @@
 #pragma once
 
 #include "balsim/model/vehicle.hpp"
+#include "balsim/physics/table.hpp"
 
 #include <Eigen/Core>
 #include <vector>
@@ -28,7 +29,8 @@ class Wind {
  public:
   /// Validates the table (equal lengths, strictly increasing finite altitudes, finite
   /// components); throws InputError naming the offending field.
-  explicit Wind(const WindSpec& spec);
+  /// listing.table_extrapolation: the table is extrapolated linearly beyond its ends (INTEQ).
+  explicit Wind(const WindSpec& spec, const ListingPhysics& listing = {});
 
   /// (W1, W2, W3) in F_I [m/s] at geometric altitude h_asl_m [m]. Throws
   /// std::domain_error for a non-finite altitude.
@@ -44,6 +46,7 @@ class Wind {
  private:
   std::vector<double> alt_m_, w1_, w2_, w3_;
   bool calm_;
+  Extrapolation ex_ = Extrapolation::Clamp;
 };
 
 /// Airspeed components in F_B, (2.8,1) + (2.4,4): V_B = V_E,B − L_BI·W_I.
