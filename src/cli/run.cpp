@@ -5,15 +5,18 @@
 #include <filesystem>
 #include <iostream>
 
+#include "balsim/balsim.hpp"
 #include "balsim/cli/commands.hpp"
 #include "balsim/error.hpp"
 #include "balsim/io/output.hpp"
-#include "balsim/legacy/listing1983.hpp"
+#include "balsim/io/output_set.hpp"
+#include "balsim/io/run_limits.hpp"
 #include "balsim/legacy/tables.hpp"
 #include "balsim/io/vehicle_loader.hpp"
 #include "balsim/sim/error_estimate.hpp"
 #include "balsim/sim/cases.hpp"
 #include "balsim/sim/simulation.hpp"
+#include "run_checks.hpp"
 
 namespace balsim::cli {
 
@@ -31,6 +34,7 @@ struct RunArgs {
   int tables = -1;     // --tables N (OUTPU tables 1..N); -1: the deck's NCOUT, else none
   std::string units;   // --units metric|imperial; "": the deck's NCOUT, else metric
   bool error_estimate = false;  // --error-estimate (src/sim/error_estimate.cpp)
+  bool plots = false;           // --plots: trajectory.png, flight.png (src/cli/plot.cpp)
 };
 
 namespace fs = std::filesystem;
@@ -45,11 +49,14 @@ void add_run_options(CLI::App& cmd, RunArgs& a) {
       ->check(CLI::IsMember({"cvode", "rk4", "legacy"}));
   cmd.add_option("--method", a.method, "CVODE method: adams (fixed-point, default) | bdf (dense linear solver)")
       ->check(CLI::IsMember({"adams", "bdf"}));
-  cmd.add_option("--rtol", a.rtol, "CVODE relative tolerance (default 1e-10)")->check(CLI::PositiveNumber);
-  cmd.add_option("--atol", a.atol, "CVODE absolute tolerance, SI units, every component (default 1e-8)")
-      ->check(CLI::PositiveNumber);
-  cmd.add_option("--max-steps", a.max_steps, "CVODE: most steps between two output times (default 2000000)")
-      ->check(CLI::PositiveNumber);
+  // Upper bounds: balsim/io/run_limits.hpp (beyond them CVODE's first step leaves every model).
+  cmd.add_option("--rtol", a.rtol, "CVODE relative tolerance (default 1e-10, at most 0.1)")
+      ->check(CLI::PositiveNumber & CLI::Range(0.0, kMaxRtol));
+  cmd.add_option("--atol", a.atol, "CVODE absolute tolerance, SI units, every component (default 1e-8, at most 1)")
+      ->check(CLI::PositiveNumber & CLI::Range(0.0, kMaxAtol));
+  cmd.add_option("--max-steps", a.max_steps,
+                 "CVODE: most steps between two output times (default 2000000, at most 1000000000)")
+      ->check(CLI::Range(1L, kMaxCvodeSteps));
   cmd.add_option("--dt-burn", a.dt_burn, "rk4 step while any motor burns [s] (DEL2; default from the vehicle file)")
       ->check(CLI::PositiveNumber);
   cmd.add_option("--dt-coast", a.dt_coast, "rk4 step otherwise [s] (DEL1; default from the vehicle file)")
@@ -79,6 +86,9 @@ void add_run_options(CLI::App& cmd, RunArgs& a) {
   cmd.add_flag("--error-estimate", a.error_estimate,
                "rerun more accurately (cvode: rtol/100, atol/100; rk4: dt/2, Richardson) and report every summary\n"
                "quantity with its estimated integration error (summary.json: {\"value\", \"error_estimate\"})");
+  cmd.add_flag("--plots", a.plots,
+               "also draw DIR/trajectory.png and DIR/flight.png (as `balsim plot DIR`; needs python3-matplotlib,\n"
+               "whose absence is reported but does not fail the run)");
   cmd.footer(
       "Writes DIR/trajectory.csv (one row per sample and per event, units in the header),\n"
       "DIR/events.csv, DIR/summary.json (and DIR/tables.txt with --tables) and the summary table\n"
@@ -87,23 +97,49 @@ void add_run_options(CLI::App& cmd, RunArgs& a) {
       "3 solver failure (the trajectory up to the failure is written, reason in summary.json).");
 }
 
-/// The command line's overrides of the vehicle file (applied to every case).
-void apply_overrides(const RunArgs& a, Vehicle& v) {
-  if (!a.formulation.empty())
-    v.sim.formulation = a.formulation == "general"        ? Formulation::General
-                        : a.formulation == "axisymmetric" ? Formulation::Axisymmetric
-                                                          : Formulation::Nonrolling;
-  if (!a.attitude.empty()) v.sim.attitude = a.attitude == "euler" ? AttitudeRep::Euler : AttitudeRep::Quaternion;
-  // The 1983 loop integrates the listing's Euler angles unless --attitude says otherwise.
-  else if (a.integrator == "legacy") v.sim.attitude = AttitudeRep::Euler;
-  if (a.physics == "listing1983") apply_listing1983(v);
-  else if (a.physics == "balsim" && v.listing.any())
-    throw InputError(v.source, 0, 0, "physics", "the vehicle file says physics: listing1983; "
-                     "--physics balsim cannot undo its data switches: remove the key instead");
-  if (a.t_stop) v.sim.t_stop_s = *a.t_stop;
-  if (a.sample_dt) v.sim.sample_dt_s = *a.sample_dt;
-  if (a.dt_burn) v.sim.dt_burn_s = *a.dt_burn;
-  if (a.dt_coast) v.sim.dt_coast_s = *a.dt_coast;
+/// The command line's options as the library's FlyOptions (include/balsim/balsim.hpp).
+FlyOptions fly_options(const RunArgs& a) {
+  FlyOptions o;
+  o.integrator = a.integrator;
+  o.method = a.method;
+  o.rtol = a.rtol;
+  o.atol = a.atol;
+  o.max_steps = a.max_steps;
+  o.dt_burn = a.dt_burn;
+  o.dt_coast = a.dt_coast;
+  o.align = !a.no_align;
+  o.sample_dt = a.sample_dt;
+  o.t_stop = a.t_stop;
+  o.formulation = a.formulation;
+  o.attitude = a.attitude;
+  o.physics = a.physics;
+  return o;
+}
+
+/// The vehicle-file keys the command line replaces (for messages about their values).
+OptionKeys option_keys(const RunArgs& a) {
+  OptionKeys k;
+  if (a.t_stop) k["simulation.t_stop_s"] = "--t-stop";
+  if (a.sample_dt) k["simulation.sample_dt_s"] = "--sample-dt";
+  if (a.dt_burn) k["simulation.dt_burn_s"] = "--dt-burn";
+  if (a.dt_coast) k["simulation.dt_coast_s"] = "--dt-coast";
+  if (!a.formulation.empty()) k["simulation.formulation"] = "--formulation";
+  return k;
+}
+
+/// simulate(), with a model-range error that escapes it (it should not: the integrators end
+/// such a run themselves) turned into a solver failure at the launch state: exit 3, reported.
+FlightResult simulate_or_fail(const SixDof& sys, const RunOptions& opt) {
+  try {
+    return simulate(sys, opt);
+  } catch (const std::domain_error& e) {
+    FlightResult r;
+    r.summary.status = "solver_failure";
+    r.summary.message = std::string("a model's range was left and the integrator did not recover: ") + e.what();
+    r.y_final = sys.initial_state();
+    r.integration.t_final = 0.0;  // flights start at t = 0
+    return r;
+  }
 }
 
 /// How one case of a run is written and reported.
@@ -115,68 +151,29 @@ struct CaseOutput {
 
 /// Flies one case (command-line overrides applied) and writes its files to `dir`; returns the
 /// exit status (0 or 3) and the flight's summary.
-int run_case(const RunArgs& a, const Vehicle& v, const fs::path& dir, const CaseOutput& out,
+int run_case(const RunArgs& a, const Vehicle& v, OutputSet& files, const fs::path& sub, const CaseOutput& out,
              FlightSummary& summary_out) {
+  const fs::path dir = files.dir() / sub;
   const SixDof sys(v);  // validates
 
-  RunOptions opt;
-  opt.integrator = a.integrator == "rk4"      ? IntegratorKind::Rk4
-                   : a.integrator == "legacy" ? IntegratorKind::Legacy
-                                              : IntegratorKind::Cvode;
-  opt.legacy.dt_burn = v.sim.dt_burn_s;  // legacy: DEL2, DEL1, DELPT of the vehicle (after overrides)
-  opt.legacy.dt_coast = v.sim.dt_coast_s;
-  opt.legacy.output_dt = v.sim.sample_dt_s;
-  if (a.rtol) opt.cvode.rtol = *a.rtol;
-  if (a.atol) opt.cvode.atol = *a.atol;
-  if (a.max_steps) opt.cvode.max_steps = *a.max_steps;
-  opt.cvode.method = a.method == "bdf" ? CvodeSettings::Method::Bdf : CvodeSettings::Method::Adams;
-  opt.rk4.dt_burn = v.sim.dt_burn_s;
-  opt.rk4.dt_coast = v.sim.dt_coast_s;
-  opt.rk4.align = !a.no_align;
-  opt.sample_dt = v.sim.sample_dt_s;
-
-  const FlightResult r = simulate(sys, opt);
-
-  nlohmann::json j = summary_json(v, r);
-  nlohmann::json settings = {{"integrator", integrator_name(opt.integrator)},
-                             {"formulation", v.sim.formulation == Formulation::General        ? "general"
-                                             : v.sim.formulation == Formulation::Axisymmetric ? "axisymmetric"
-                                                                                              : "nonrolling"},
-                             {"attitude", v.sim.attitude == AttitudeRep::Quaternion ? "quaternion" : "euler"},
-                             {"sample_dt_s", opt.sample_dt},
-                             {"t_stop_s", v.sim.t_stop_s},
-                             {"alt_stop_m", v.sim.alt_stop_m}};
-  if (v.listing.any()) settings["physics"] = v.listing == ListingPhysics::all() ? "listing1983" : "listing1983 (partial)";
-  if (opt.integrator == IntegratorKind::Cvode) {
-    settings["method"] = a.method;
-    settings["rtol"] = opt.cvode.rtol;
-    settings["atol"] = opt.cvode.atol;
-  } else {
-    settings["dt_burn_s"] = opt.rk4.dt_burn;
-    settings["dt_coast_s"] = opt.rk4.dt_coast;
-    settings["align_to_discontinuities"] = opt.integrator == IntegratorKind::Rk4 && opt.rk4.align;
+  const RunOptions opt = run_options(fly_options(a), v);
+  FlightResult r = simulate_or_fail(sys, opt);
+  if (const std::string bad = non_finite_summary_value(r.summary); !bad.empty() && r.summary.status != "solver_failure") {
+    r.summary.status = "solver_failure";  // never exit 0 with a non-finite result
+    r.summary.message = "the flight's " + bad + " is not a finite number (a model input far outside its range?)";
   }
-  j["settings"] = settings;
-  j["integrator"] = integrator_name(opt.integrator);
-  if (r.summary.listing_values)
-    j["legacy_note"] = "range_m = final XI, apogee_m = largest ALT above sea level, max_mach, max_qbar_pa: the "
-                       "1983 loop's own values, sampled at full steps (docs/legacy.md)";
+
+  nlohmann::json j = run_summary_json(sys, fly_options(a), opt, r);  // + settings, failure
   std::optional<ErrorEstimateReport> est;
   if (a.error_estimate) {
     est = estimate_run_errors(sys, opt, r);
     apply_error_estimates(j, *est);
   }
-  if (r.summary.status == "solver_failure") {
-    nlohmann::json state;
-    const auto names = sys.layout().names();
-    for (std::size_t i = 0; i < names.size() && i < r.y_final.size(); ++i) state[names[i]] = r.y_final[i];
-    j["failure"] = {{"t_s", r.integration.t_final}, {"reason", r.summary.message}, {"last_good_state", state}};
-  }
   if (!out.case_name.empty()) j["case"] = out.case_name;
-  write_file_atomic(dir / "trajectory.csv", trajectory_csv(r));
-  write_file_atomic(dir / "events.csv", events_csv(r));
-  write_file_atomic(dir / "summary.json", j.dump(2) + "\n");
-  if (out.tables > 0) write_file_atomic(dir / "tables.txt", tables_text(sys, r, out.tables, out.units, out.case_name));
+  files.write(sub / "trajectory.csv", trajectory_csv(r));
+  files.write(sub / "events.csv", events_csv(r));
+  files.write(sub / "summary.json", j.dump(2) + "\n");
+  if (out.tables > 0 && !r.rows.empty()) files.write(sub / "tables.txt", tables_text(sys, r, out.tables, out.units, out.case_name));
   summary_out = r.summary;
 
   if (r.summary.status == "solver_failure") {
@@ -207,14 +204,10 @@ int cmd_run(const RunArgs& a) {
   if (a.error_estimate && a.integrator == "legacy")  // checked before anything flies or is written
     throw InputError("--error-estimate", "not available for the legacy integrator (use cvode or rk4)");
   CaseSet set = load_cases(a.vehicle);
+  const OptionKeys options = option_keys(a);
   for (RunCase& c : set.cases) {
-    apply_overrides(a, c.vehicle);
-    try {
-      const SixDof check(c.vehicle);
-    } catch (const InputError& e) {
-      if (!set.named || !e.file().empty()) throw;
-      throw InputError("case '" + c.name + "' (" + c.origin + ")", e.what());
-    }
+    apply_fly_options(fly_options(a), c.vehicle);
+    check_case(c, set.named, options);
   }
   CaseOutput out;
   out.tables = a.tables >= 0 ? a.tables : set.deck_ncout ? ncout_tables(*set.deck_ncout) : 0;
@@ -222,15 +215,22 @@ int cmd_run(const RunArgs& a) {
               : set.deck_ncout ? ncout_units(*set.deck_ncout)
                                : UnitSystem::Metric;
   const fs::path root = a.output_dir.empty() ? fs::path("out") / fs::path(a.vehicle).stem() : fs::path(a.output_dir);
+  install_cleanup_handlers();
+  OutputSet files(root);  // the whole run's files appear together (balsim/io/output_set.hpp)
   std::vector<CaseOutcome> outcomes;
   int status = 0;
   for (const RunCase& c : set.cases) {
     out.case_name = set.named ? c.name : "";
     FlightSummary s;
-    status = std::max(status, run_case(a, c.vehicle, set.named ? root / c.name : root, out, s));
+    status = std::max(status, run_case(a, c.vehicle, files, set.named ? fs::path(c.name) : fs::path(), out, s));
     outcomes.push_back({c.name, s});
   }
-  write_file_atomic(root / "cases.csv", cases_csv(outcomes));
+  files.write("cases.csv", cases_csv(outcomes));
+  files.commit();
+  if (a.plots)  // after the commit: the plots read the files in place
+    for (const RunCase& c : set.cases)
+      if (const std::string why = plot_run_dir(set.named ? root / c.name : root); !why.empty())
+        std::cerr << "balsim: plots not written: " << why << "\n";
   if (!a.quiet && set.named)
     std::cout << "\n" << outab_text(outcomes, out.units) << "  wrote " << (root / "cases.csv").string() << "\n";
   return status;

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "balsim/io/source_map.hpp"
 #include "balsim/legacy/deck.hpp"
 #include "balsim/legacy/tables.hpp"
 #include "balsim/model/vehicle.hpp"
@@ -24,6 +25,7 @@ struct RunCase {
   std::string name;    ///< the case's name (its output directory when CaseSet::named)
   std::string origin;  ///< where it comes from, for messages: "cases[1], line 57", "INPUS shot 2: THETO = 50 deg"
   Vehicle vehicle;
+  SourceMap where;     ///< locates errors raised after loading (checks of command-line overrides, the launch state)
 };
 
 struct CaseSet {
