@@ -186,7 +186,8 @@ int cmd_montecarlo(const McArgs& a) {
                              threads, mpi.size());
   }
   if (!a.in.no_plots) {
-    const std::string problem = run_python(a.in.python, footprint_script(a.in), {"montecarlo", dir.string()});
+    const std::string problem = run_python_script(a.in.python, footprint_script(a.in), {"montecarlo", dir.string()},
+                                                  dir, {"footprint.png", "histograms.png"});
     if (!problem.empty()) {
       std::fprintf(stderr, "balsim: warning: no plots: %s\n", problem.c_str());
       return 1;
