@@ -90,7 +90,8 @@ struct FlyOptions {
   bool align = true;                 ///< rk4: steps end on known-time discontinuities
   std::optional<double> sample_dt, t_stop;  ///< output interval, time limit [s]
   std::string formulation;           ///< general | axisymmetric | nonrolling
-  std::string attitude;              ///< quaternion | euler
+  std::string attitude;              ///< quaternion | euler ("" with legacy: euler, the listing's)
+  std::string physics;               ///< balsim | listing1983 (docs/legacy.md §5); "": the vehicle's
 };
 
 /// One flight in memory.
@@ -103,8 +104,9 @@ struct Flight {
   bool ok() const { return summary.value("status", "") != "solver_failure"; }
 };
 
-/// The vehicle with the FlyOptions that change it applied (formulation, attitude, t_stop,
-/// sample_dt, dt_burn, dt_coast). Throws InputError for an unknown enum spelling.
+/// The vehicle with the FlyOptions that change it applied (formulation, attitude — Euler angles
+/// for the legacy integrator unless given —, physics, t_stop, sample_dt, dt_burn, dt_coast).
+/// Throws InputError for an unknown enum spelling.
 void apply_fly_options(const FlyOptions& o, Vehicle& v);
 /// The integrator settings of FlyOptions for the vehicle `v` (after apply_fly_options).
 RunOptions run_options(const FlyOptions& o, const Vehicle& v);

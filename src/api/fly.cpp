@@ -6,6 +6,7 @@
 
 #include <tuple>
 #include "balsim/io/output.hpp"
+#include "balsim/legacy/listing1983.hpp"
 #include "balsim/io/run_limits.hpp"
 
 namespace balsim {
@@ -29,6 +30,16 @@ void apply_fly_options(const FlyOptions& o, Vehicle& v) {
     if (o.attitude != "euler" && o.attitude != "quaternion")
       throw InputError("attitude", "got '" + o.attitude + "'; expected quaternion or euler");
     v.sim.attitude = o.attitude == "euler" ? AttitudeRep::Euler : AttitudeRep::Quaternion;
+  } else if (o.integrator == "legacy") {
+    v.sim.attitude = AttitudeRep::Euler;  // the 1983 loop integrates the listing's Euler angles
+  }
+  if (!o.physics.empty()) {
+    if (o.physics != "balsim" && o.physics != "listing1983")
+      throw InputError("physics", "got '" + o.physics + "'; expected balsim or listing1983");
+    if (o.physics == "listing1983") apply_listing1983(v);
+    else if (v.listing.any())
+      throw InputError(v.source, 0, 0, "physics", "the vehicle file says physics: listing1983; "
+                       "--physics balsim cannot undo its data switches: remove the key instead");
   }
   if (o.t_stop) v.sim.t_stop_s = *o.t_stop;
   if (o.sample_dt) v.sim.sample_dt_s = *o.sample_dt;
@@ -74,6 +85,7 @@ nlohmann::json run_summary_json(const SixDof& sys, const FlyOptions& o, const Ru
                              {"sample_dt_s", opt.sample_dt},
                              {"t_stop_s", v.sim.t_stop_s},
                              {"alt_stop_m", v.sim.alt_stop_m}};
+  if (v.listing.any()) settings["physics"] = v.listing == ListingPhysics::all() ? "listing1983" : "listing1983 (partial)";
   if (opt.integrator == IntegratorKind::Cvode) {
     settings["method"] = o.method;
     settings["rtol"] = opt.cvode.rtol;

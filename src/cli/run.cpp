@@ -28,6 +28,7 @@ struct RunArgs {
   std::optional<long> max_steps;
   bool no_align = false;
   std::string formulation, attitude;
+  std::string physics;  // --physics balsim|listing1983; "": the vehicle file's
   std::string output_dir;
   bool quiet = false;
   int tables = -1;     // --tables N (OUTPU tables 1..N); -1: the deck's NCOUT, else none
@@ -68,8 +69,11 @@ void add_run_options(CLI::App& cmd, RunArgs& a) {
       ->check(CLI::PositiveNumber);
   cmd.add_option("--formulation", a.formulation, "general | axisymmetric | nonrolling (NOROL -1/0/1)")
       ->check(CLI::IsMember({"general", "axisymmetric", "nonrolling"}));
-  cmd.add_option("--attitude", a.attitude, "quaternion (default) | euler")
+  cmd.add_option("--attitude", a.attitude, "quaternion (default) | euler (default with --integrator legacy)")
       ->check(CLI::IsMember({"quaternion", "euler"}));
+  cmd.add_option("--physics", a.physics,
+                 "balsim (default) | listing1983: the 1983 listing's physics switches (docs/legacy.md §5)")
+      ->check(CLI::IsMember({"balsim", "listing1983"}));
   cmd.add_option("--output-dir", a.output_dir, "where to write the files (default out/<file stem>, e.g. out/robot9)");
   cmd.add_flag("-q,--quiet", a.quiet, "print nothing on success");
   cmd.add_option("--tables", a.tables,
@@ -108,6 +112,7 @@ FlyOptions fly_options(const RunArgs& a) {
   o.t_stop = a.t_stop;
   o.formulation = a.formulation;
   o.attitude = a.attitude;
+  o.physics = a.physics;
   return o;
 }
 
