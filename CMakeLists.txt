@@ -9,7 +9,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
-find_package(SUNDIALS REQUIRED COMPONENTS cvode nvecserial)
+find_package(SUNDIALS REQUIRED COMPONENTS cvode arkode nvecserial)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(Boost REQUIRED COMPONENTS unit_test_framework)
@@ -27,7 +27,7 @@ file(GLOB BALSIM_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cpp
 add_library(balsim_core STATIC ${BALSIM_SOURCES})
 target_include_directories(balsim_core PUBLIC ${CMAKE_SOURCE_DIR}/include)
 target_link_libraries(balsim_core PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json fmt::fmt
-                      PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial)
+                      PRIVATE SUNDIALS::cvode SUNDIALS::arkode SUNDIALS::nvecserial)
 
 add_executable(balsim ${BALSIM_CLI_SOURCES})
 target_link_libraries(balsim PRIVATE balsim_core CLI11::CLI11)

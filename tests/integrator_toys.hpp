@@ -229,8 +229,8 @@ inline balsim::Problem step_and_zero_events(const Decay& sys, int& handled) {
 }
 
 /// The launcher rocket to t = 20 with "ignition"/"burnout" time events, "apogee" (vz rising
-/// through 0: fires once) and "drop" (vz falling through 0: never fires — vz leaves 0
-/// downwards at ignition, but from 0, not from > 0).
+/// through 0: fires once) and "drop" (vz falling through 0: exactly 0 until ignition, strictly
+/// negative after, so by the zero-start rule it fires once, at ignition).
 inline balsim::Problem launcher_events(const LauncherRocket& sys) {
   balsim::Problem p = make(sys, {0.0, 0.0}, 20.0);
   p.time_events.push_back({sys.t_ign, "ignition", false, {}});

@@ -298,7 +298,10 @@ BOOST_AUTO_TEST_CASE(outab_text_converts_to_imperial) {
 
 BOOST_AUTO_TEST_CASE(cli_cases_csv_equals_the_per_case_summaries) {
   const fs::path d = fresh_dir("csv");
-  const std::string text = edit(kMinimal, "name: minimal\n", "name: minimal\nsimulation: {t_stop_s: 60}\n") +
+  // The rail holds the vehicle until its thrust (0 N at t0) beats gravity (without one it sinks
+  // below the launch height at once and termination ends the flight at t0).
+  const std::string text = edit(edit(kMinimal, "elevation_deg: 45", "elevation_deg: 45\n  rail_length_m: 1"),
+                                "name: minimal\n", "name: minimal\nsimulation: {t_stop_s: 60}\n") +
                            "cases:\n"
                            "  - name: low\n    launch: {elevation_deg: 30}\n"
                            "  - name: high\n    launch: {elevation_deg: 70}\n";

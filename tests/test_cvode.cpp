@@ -124,22 +124,6 @@ BOOST_AUTO_TEST_CASE(switched_relaxation_hits_closed_form_to_rtol) {
   BOOST_TEST(e3 < 1e-9);
 }
 
-BOOST_AUTO_TEST_CASE(launcher_zero_g_does_not_fire_and_apogee_fires_once) {
-  // On the launcher vz ≡ 0 until ignition at t = 1. "apogee" (vz rising through 0) must
-  // fire once at the closed-form time; "drop" (vz falling through 0) must never fire:
-  // vz leaves 0 downwards at ignition but from 0, not from > 0.
-  toys::LauncherRocket sys;
-  const Problem p = toys::launcher_events(sys);
-  const auto r = integrate_cvode(p, tight(1e-12, 1e-12), {});
-  BOOST_REQUIRE_EQUAL(r.events.size(), 3u);
-  BOOST_TEST(r.events[0].name == "ignition");
-  BOOST_TEST(r.events[1].name == "burnout");
-  BOOST_TEST(r.events[2].name == "apogee");
-  BOOST_TEST_MESSAGE("launcher: apogee dt " << r.events[2].t - sys.apogee_time());
-  BOOST_TEST(std::abs(r.events[2].t - sys.apogee_time()) < 1e-9);  // brief's requirement
-  BOOST_TEST(r.events[0].y[1] == 0.0);  // still at rest at ignition
-}
-
 BOOST_AUTO_TEST_CASE(handler_changes_mode_at_apogee) {
   // After apogee the handler switches to half gravity (mode 1): the fall from H = v0²/2g
   // takes sqrt(2H/(g/2)) = √2·v0/g, so impact is at (1 + √2)·v0/g.

@@ -178,15 +178,6 @@ BOOST_AUTO_TEST_CASE(step_function_g_located_once_and_zero_g_never_fires) {
   BOOST_TEST(r.events[0].t - 1.0 <= 1e-12);
 }
 
-BOOST_AUTO_TEST_CASE(launcher_zero_g_does_not_fire_and_apogee_fires_once) {
-  toys::LauncherRocket sys;
-  const Problem p = toys::launcher_events(sys);
-  const auto r = integrate_rk4(p, steps(0.03), {});
-  BOOST_REQUIRE_EQUAL(r.events.size(), 3u);
-  BOOST_TEST(r.events[2].name == "apogee");
-  BOOST_TEST(std::abs(r.events[2].t - sys.apogee_time()) < 1e-9);  // exact pieces
-}
-
 BOOST_AUTO_TEST_CASE(samples_are_exact_rk4_partial_steps_in_order) {
   toys::Decay sys;
   Problem p = make(sys, {1.0}, 1.0);

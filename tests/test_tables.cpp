@@ -39,7 +39,9 @@ const std::string kBin = BALSIM_BINARY;
 /// kMinimal (a 15 kg rocket, 5000 N for 1 s, spinning at 360 deg/s, an off-axis motor case)
 /// with a time limit, a sample interval and a constant wind of (3, 4, 0) m/s in F_I.
 std::string vehicle_text(double sample_dt) {
-  return edit(kMinimal, "name: minimal\n",
+  // A 1-m rail holds the vehicle until its thrust (0 N at t0) beats gravity: without one it would
+  // sink below the launch height at once, and termination would end the flight at t0.
+  return edit(edit(kMinimal, "elevation_deg: 45", "elevation_deg: 45\n  rail_length_m: 1"), "name: minimal\n",
               "name: minimal\nsimulation: {t_stop_s: 60, sample_dt_s: " + std::to_string(sample_dt) +
                   "}\nenvironment:\n  wind: [[0, 3, 4, 0]]\n");
 }

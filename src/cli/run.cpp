@@ -7,6 +7,8 @@
 
 #include "balsim/cli/commands.hpp"
 #include "balsim/error.hpp"
+#include "balsim/integrators/erk_integrator.hpp"
+#include "balsim/integrators/integrator.hpp"
 #include "balsim/io/output.hpp"
 #include "balsim/io/tables.hpp"
 #include "balsim/io/vehicle_loader.hpp"
@@ -20,6 +22,7 @@ struct RunArgs {
   std::string vehicle;
   std::string integrator = "cvode";
   std::string method = "adams";
+  std::string erk_table;  // --erk-table; "": ErkSettings' default
   std::optional<double> rtol, atol, dt_burn, dt_coast, sample_dt, t_stop;
   std::optional<long> max_steps;
   bool no_align = false;
@@ -38,15 +41,18 @@ namespace {
 void add_run_options(CLI::App& cmd, RunArgs& a) {
   cmd.add_option("vehicle", a.vehicle, "Vehicle file (.yaml) or 1983 BALSIM deck (.dat)")->required();
   cmd.add_option("--integrator", a.integrator,
-                 "cvode (default: error-controlled reference) | rk4 (fixed step) |\n"
-                 "legacy (the 1983 main loop at DEL1/DEL2, docs/legacy.md)")
-      ->check(CLI::IsMember({"cvode", "rk4", "legacy"}));
+                 "cvode (default: error-controlled reference) | erk (ARKODE explicit Runge-Kutta, error-controlled) |\n"
+                 "rk4 (fixed step) | legacy (the 1983 main loop at DEL1/DEL2, docs/legacy.md); docs/integrators.md")
+      ->check(CLI::IsMember({"cvode", "erk", "rk4", "legacy"}));
+  cmd.add_option("--erk-table", a.erk_table,
+                 "erk: the embedded Runge-Kutta table (default " + ErkSettings{}.table + "; docs/integrators.md)")
+      ->check(CLI::IsMember(erk_table_names()));
   cmd.add_option("--method", a.method, "CVODE method: adams (fixed-point, default) | bdf (dense linear solver)")
       ->check(CLI::IsMember({"adams", "bdf"}));
-  cmd.add_option("--rtol", a.rtol, "CVODE relative tolerance (default 1e-10)")->check(CLI::PositiveNumber);
-  cmd.add_option("--atol", a.atol, "CVODE absolute tolerance, SI units, every component (default 1e-8)")
+  cmd.add_option("--rtol", a.rtol, "cvode/erk relative tolerance (default 1e-10)")->check(CLI::PositiveNumber);
+  cmd.add_option("--atol", a.atol, "cvode/erk absolute tolerance, SI units, every component (default 1e-8)")
       ->check(CLI::PositiveNumber);
-  cmd.add_option("--max-steps", a.max_steps, "CVODE: most steps between two output times (default 2000000)")
+  cmd.add_option("--max-steps", a.max_steps, "cvode/erk: most steps between two output times (default 2000000)")
       ->check(CLI::PositiveNumber);
   cmd.add_option("--dt-burn", a.dt_burn, "rk4 step while any motor burns [s] (DEL2; default from the vehicle file)")
       ->check(CLI::PositiveNumber);
@@ -72,7 +78,7 @@ void add_run_options(CLI::App& cmd, RunArgs& a) {
                                      "(default: a deck's NCOUT >= 10 metric, else imperial; YAML: metric)")
       ->check(CLI::IsMember({"metric", "imperial"}));
   cmd.add_flag("--error-estimate", a.error_estimate,
-               "rerun more accurately (cvode: rtol/100, atol/100; rk4: dt/2, Richardson) and report every summary\n"
+               "rerun more accurately (cvode, erk: rtol/100, atol/100; rk4: dt/2, Richardson) and report every summary\n"
                "quantity with its estimated integration error (summary.json: {\"value\", \"error_estimate\"})");
   cmd.footer(
       "Writes DIR/trajectory.csv (one row per sample and per event, units in the header),\n"
@@ -109,15 +115,17 @@ int run_case(const RunArgs& a, const Vehicle& v, const fs::path& dir, const Case
   const SixDof sys(v);  // validates
 
   RunOptions opt;
-  opt.integrator = a.integrator == "rk4"      ? IntegratorKind::Rk4
-                   : a.integrator == "legacy" ? IntegratorKind::Legacy
-                                              : IntegratorKind::Cvode;
+  opt.integrator = integrator_from_name(a.integrator).value_or(IntegratorKind::Cvode);
   opt.legacy.dt_burn = v.sim.dt_burn_s;  // legacy: DEL2, DEL1, DELPT of the vehicle (after overrides)
   opt.legacy.dt_coast = v.sim.dt_coast_s;
   opt.legacy.output_dt = v.sim.sample_dt_s;
   if (a.rtol) opt.cvode.rtol = *a.rtol;
   if (a.atol) opt.cvode.atol = *a.atol;
   if (a.max_steps) opt.cvode.max_steps = *a.max_steps;
+  if (a.rtol) opt.erk.rtol = *a.rtol;
+  if (a.atol) opt.erk.atol = *a.atol;
+  if (a.max_steps) opt.erk.max_steps = *a.max_steps;
+  if (!a.erk_table.empty()) opt.erk.table = a.erk_table;
   opt.cvode.method = a.method == "bdf" ? CvodeSettings::Method::Bdf : CvodeSettings::Method::Adams;
   opt.rk4.dt_burn = v.sim.dt_burn_s;
   opt.rk4.dt_coast = v.sim.dt_coast_s;
@@ -139,6 +147,10 @@ int run_case(const RunArgs& a, const Vehicle& v, const fs::path& dir, const Case
     settings["method"] = a.method;
     settings["rtol"] = opt.cvode.rtol;
     settings["atol"] = opt.cvode.atol;
+  } else if (opt.integrator == IntegratorKind::Erk) {
+    settings["table"] = opt.erk.table;
+    settings["rtol"] = opt.erk.rtol;
+    settings["atol"] = opt.erk.atol;
   } else {
     settings["dt_burn_s"] = opt.rk4.dt_burn;
     settings["dt_coast_s"] = opt.rk4.dt_coast;
@@ -193,7 +205,7 @@ int run_case(const RunArgs& a, const Vehicle& v, const fs::path& dir, const Case
 /// goes to DIR/cases.csv (and, for several cases, to the terminal).
 int cmd_run(const RunArgs& a) {
   if (a.error_estimate && a.integrator == "legacy")  // checked before anything flies or is written
-    throw InputError("--error-estimate", "not available for the legacy integrator (use cvode or rk4)");
+    throw InputError("--error-estimate", "not available for the legacy integrator (use cvode, erk or rk4)");
   CaseSet set = load_cases(a.vehicle);
   for (RunCase& c : set.cases) {
     apply_overrides(a, c.vehicle);

@@ -1,5 +1,5 @@
-// balsim — private: the CVODE callbacks, their user data and the Session that owns every
-// SUNDIALS object of one run. Included only by cvode_integrator.cpp.
+// balsim — private: the Session that owns every CVODE object of one run (callbacks in
+// sundials_callbacks.hpp). Included only by cvode_integrator.cpp (the CVODE Stepper).
 #pragma once
 
 #include <algorithm>
@@ -15,72 +15,10 @@
 #include "balsim/integrators/ode_system.hpp"
 #include "balsim/integrators/settings.hpp"
 #include "fast_nvector.hpp"
+#include "sundials_callbacks.hpp"
 #include "sundials_handles.hpp"
 
 namespace balsim::detail {
-
-/// CVODE user data: everything the callbacks need, nothing they own.
-struct CallbackData {
-  const OdeSystem* sys = nullptr;
-  const Problem* problem = nullptr;  ///< its state events are the root functions
-  std::size_t n = 0;
-  Branch branch;                 ///< current segment's branch (t) and discrete mode
-  std::exception_ptr error;      ///< first exception thrown by a callback
-  std::string message;           ///< last CVODE error message (for SolverError)
-  std::string range_message;     ///< last recoverable OutOfModelRange message from the rhs
-};
-
-extern "C" {
-// After a callback has thrown, every later call fails at once without calling user code.
-// This "sticky" failure matters: CVODE 6.4 treats an rhs failure inside the nonlinear
-// solver as a convergence failure and retries with smaller steps; failing every retry
-// makes it give up after its maxncf (10) attempts at one step instead of
-// creeping up to the throwing time until max_steps.
-static int cvode_rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
-  auto* cb = static_cast<CallbackData*>(user);
-  if (cb->error) return -1;
-  try {
-    cb->sys->rhs(t, ConstVec(N_VGetArrayPointer(y), cb->n), Vec(N_VGetArrayPointer(ydot), cb->n),
-                 cb->branch);
-    return 0;
-  } catch (const OutOfModelRange& e) {
-    // Recoverable: a trial state outside a model's range; CVODE retries with a smaller step.
-    // Kept so that a final failure can say why.
-    try {
-      cb->range_message = e.what();
-    } catch (...) {
-    }
-    return 1;
-  } catch (...) {
-    if (!cb->error) cb->error = std::current_exception();
-    return -1;  // unrecoverable
-  }
-}
-
-static int cvode_roots(sunrealtype t, N_Vector y, sunrealtype* gout, void* user) {
-  auto* cb = static_cast<CallbackData*>(user);
-  if (cb->error) return -1;
-  try {
-    const auto& p = *cb->problem;
-    event_values(p, t, ConstVec(N_VGetArrayPointer(y), cb->n), cb->branch,
-                 Vec(gout, p.state_events.size()));
-    return 0;
-  } catch (...) {
-    if (!cb->error) cb->error = std::current_exception();
-    return -1;
-  }
-}
-
-static void cvode_error_handler(int code, const char* /*module*/, const char* /*function*/,
-                                char* msg, void* user) {
-  // Warnings (code > 0) are dropped; errors are kept for the SolverError text.
-  if (code >= 0 || msg == nullptr) return;
-  try {
-    static_cast<CallbackData*>(user)->message = msg;
-  } catch (...) {  // out of memory: the flag name alone will have to do
-  }
-}
-}  // extern "C"
 
 inline void validate_settings(const CvodeSettings& s) {
   const bool bdf = s.method == CvodeSettings::Method::Bdf;
@@ -110,8 +48,8 @@ class Session {
     const bool bdf = s.method == CvodeSettings::Method::Bdf;
     mem_.reset(require(CVodeCreate(bdf ? CV_BDF : CV_ADAMS, ctx_.get()), "CVodeCreate", t0));
     void* m = mem_.get();
-    check(CVodeSetErrHandlerFn(m, cvode_error_handler, &cb), "CVodeSetErrHandlerFn", t0);
-    check(CVodeInit(m, cvode_rhs, t0, y_.get()), "CVodeInit", t0, cb.message);
+    check(CVodeSetErrHandlerFn(m, sundials_error_handler, &cb), "CVodeSetErrHandlerFn", t0);
+    check(CVodeInit(m, sundials_rhs, t0, y_.get()), "CVodeInit", t0, cb.message);
     check(CVodeSStolerances(m, s.rtol, s.atol), "CVodeSStolerances", t0, cb.message);
     check(CVodeSetUserData(m, &cb), "CVodeSetUserData", t0);
     check(CVodeSetMaxNumSteps(m, s.max_steps), "CVodeSetMaxNumSteps", t0, cb.message);
@@ -129,7 +67,7 @@ class Session {
       check(CVodeSetNonlinearSolver(m, nls_.get()), "CVodeSetNonlinearSolver", t0, cb.message);
     }
     if (n_roots > 0) {
-      check(CVodeRootInit(m, n_roots, cvode_roots), "CVodeRootInit", t0, cb.message);
+      check(CVodeRootInit(m, n_roots, sundials_roots), "CVodeRootInit", t0, cb.message);
       std::vector<int> dir;
       for (const auto& e : cb.problem->state_events) dir.push_back(static_cast<int>(e.direction));
       check(CVodeSetRootDirection(m, dir.data()), "CVodeSetRootDirection", t0, cb.message);

@@ -1,6 +1,8 @@
 #include "integration_common.hpp"
 
 #include <algorithm>
+#include <cstdio>
+#include <numeric>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -93,6 +95,26 @@ bool crosses(Direction d, double g_lo, double g_hi) noexcept {
     case Direction::Either: return rising || falling;
   }
   return false;
+}
+
+std::string largest_weighted_errors(const Problem& p, ConstVec local_error, ConstVec weight) {
+  const std::size_t n = std::min(local_error.size(), weight.size());
+  std::vector<std::size_t> idx(n);
+  std::iota(idx.begin(), idx.end(), std::size_t{0});
+  const auto werr = [&](std::size_t i) { return std::abs(local_error[i] * weight[i]); };
+  const std::size_t k = std::min<std::size_t>(3, n);
+  std::partial_sort(idx.begin(), idx.begin() + static_cast<std::ptrdiff_t>(k), idx.end(),
+                    [&](std::size_t a, std::size_t b) { return werr(a) > werr(b); });
+  std::string s = "largest weighted local errors:";
+  for (std::size_t j = 0; j < k; ++j) {
+    const std::size_t i = idx[j];
+    const std::string name = i < p.state_names.size() ? p.state_names[i] : "y[" + std::to_string(i) + "]";
+    char buf[96];
+    std::snprintf(buf, sizeof buf, " %s e*w = %.3g (e = %.3g)%s", name.c_str(), werr(i), local_error[i],
+                  j + 1 < k ? "," : "");
+    s += buf;
+  }
+  return s;
 }
 
 }  // namespace balsim::detail

@@ -70,4 +70,9 @@ double project_measured(const OdeSystem& sys, Vec y, Vec scratch);
 /// g_lo == 0 never starts a crossing (an event whose g is identically 0 never fires).
 bool crosses(Direction d, double g_lo, double g_hi) noexcept;
 
+/// "largest weighted local errors: NAME e·w = … (e = …), …" for the (up to) three components
+/// with the largest |e_i·w_i| (the solver's estimated local error times its error weight
+/// 1/(rtol·|y_i| + atol); > 1 fails the error test), named from Problem::state_names.
+std::string largest_weighted_errors(const Problem& p, ConstVec local_error, ConstVec weight);
+
 }  // namespace balsim::detail

@@ -1,5 +1,5 @@
 // balsim — private RAII owners for SUNDIALS objects and the one return-code checker.
-// Included only by cvode_integrator.cpp. Every owner is a std::unique_ptr with a
+// Included only by the CVODE and ARKODE ERKStep steppers. Every owner is a std::unique_ptr with a
 // deleter calling the matching SUNDIALS destructor: non-copyable, movable, null-safe.
 #pragma once
 
@@ -8,6 +8,7 @@
 #include <string>
 #include <type_traits>
 
+#include <arkode/arkode_erkstep.h>
 #include <cvode/cvode.h>
 #include <cvode/cvode_ls.h>
 #include <nvector/nvector_serial.h>
@@ -29,6 +30,9 @@ struct VectorDeleter {
 struct CvodeMemDeleter {
   void operator()(void* m) const noexcept { CVodeFree(&m); }
 };
+struct ErkMemDeleter {
+  void operator()(void* m) const noexcept { ERKStepFree(&m); }
+};
 struct MatrixDeleter {
   void operator()(SUNMatrix a) const noexcept { SUNMatDestroy(a); }
 };
@@ -43,6 +47,7 @@ struct NonlinearSolverDeleter {
 using ContextOwner = std::unique_ptr<std::remove_pointer_t<SUNContext>, ContextDeleter>;
 using VectorOwner = std::unique_ptr<std::remove_pointer_t<N_Vector>, VectorDeleter>;
 using CvodeMemOwner = std::unique_ptr<void, CvodeMemDeleter>;
+using ErkMemOwner = std::unique_ptr<void, ErkMemDeleter>;
 using MatrixOwner = std::unique_ptr<std::remove_pointer_t<SUNMatrix>, MatrixDeleter>;
 using LinearSolverOwner =
     std::unique_ptr<std::remove_pointer_t<SUNLinearSolver>, LinearSolverDeleter>;
@@ -50,16 +55,17 @@ using NonlinearSolverOwner =
     std::unique_ptr<std::remove_pointer_t<SUNNonlinearSolver>, NonlinearSolverDeleter>;
 
 /// Which family of return codes a flag belongs to (they share numbers, not names).
-enum class FlagFamily { Cvode, LinearSolver };
+enum class FlagFamily { Cvode, LinearSolver, Arkode };
 
 /// THE checker: a negative SUNDIALS return code becomes a SolverError naming the call,
-/// the flag (number and CVODE name), t, and `detail` (CVODE's own message if captured).
+/// the flag (number and CVODE/ARKODE name), t, and `detail` (CVODE's own message if captured).
 /// Non-negative codes (success, root/tstop returns, warnings) pass through.
 inline void check(int flag, const char* call, double t, const std::string& detail = {},
                   FlagFamily family = FlagFamily::Cvode) {
   if (flag >= 0) return;
   // Both name functions return a malloc'ed string that the caller must free.
   char* raw = family == FlagFamily::LinearSolver ? CVodeGetLinReturnFlagName(flag)
+              : family == FlagFamily::Arkode     ? ERKStepGetReturnFlagName(flag)
                                                  : CVodeGetReturnFlagName(flag);
   std::string reason = raw != nullptr ? raw : "unknown flag";
   std::free(raw);

@@ -90,15 +90,19 @@ ErrorEstimatePlan plan_error_estimate(const SixDof& sys, const RunOptions& opt) 
   ErrorEstimatePlan p;
   p.check = opt;
   switch (opt.integrator) {
-    case IntegratorKind::Cvode: {
-      if (!(opt.cvode.rtol > kMinCheckRtol))
+    case IntegratorKind::Cvode:
+    case IntegratorKind::Erk: {
+      // Either adaptive integrator: the same one rerun at tighter tolerances.
+      const bool erk = opt.integrator == IntegratorKind::Erk;
+      const double rtol = erk ? opt.erk.rtol : opt.cvode.rtol, atol = erk ? opt.erk.atol : opt.cvode.atol;
+      if (!(rtol > kMinCheckRtol))
         throw InputError("--error-estimate", fmt::format("needs rtol > {:g} (the check run is 100x tighter)", kMinCheckRtol));
-      const double f = std::min(kCheckRtolFactor, opt.cvode.rtol / kMinCheckRtol);
-      p.check.cvode.rtol = opt.cvode.rtol / f;
-      p.check.cvode.atol = opt.cvode.atol / f;
+      const double f = std::min(kCheckRtolFactor, rtol / kMinCheckRtol);
+      (erk ? p.check.erk.rtol : p.check.cvode.rtol) = rtol / f;
+      (erk ? p.check.erk.atol : p.check.cvode.atol) = atol / f;
       p.factor = 1.0;
-      p.method = "cvode_tolerance_over_100";
-      p.description = fmt::format("CVODE rerun at rtol {:g}, atol {:g}{}", p.check.cvode.rtol, p.check.cvode.atol,
+      p.method = erk ? "erk_tolerance_over_100" : "cvode_tolerance_over_100";
+      p.description = fmt::format("{} rerun at rtol {:g}, atol {:g}{}", erk ? "ERK" : "CVODE", rtol / f, atol / f,
                                   f < kCheckRtolFactor ? fmt::format(" (only {:g}x tighter)", f) : "");
       break;
     }
@@ -119,7 +123,7 @@ ErrorEstimatePlan plan_error_estimate(const SixDof& sys, const RunOptions& opt) 
       break;
     }
     case IntegratorKind::Legacy:
-      throw InputError("--error-estimate", "not available for the legacy integrator (use cvode or rk4)");
+      throw InputError("--error-estimate", "not available for the legacy integrator (use cvode, erk or rk4)");
   }
   return p;
 }
@@ -167,6 +171,10 @@ void apply_error_estimates(nlohmann::json& j, const ErrorEstimateReport& rep) {
   if (c.integrator == IntegratorKind::Cvode) {
     settings["rtol"] = c.cvode.rtol;
     settings["atol"] = c.cvode.atol;
+  } else if (c.integrator == IntegratorKind::Erk) {
+    settings["rtol"] = c.erk.rtol;
+    settings["atol"] = c.erk.atol;
+    settings["table"] = c.erk.table;
   } else {
     settings["dt_burn_s"] = c.rk4.dt_burn;
     settings["dt_coast_s"] = c.rk4.dt_coast;

@@ -8,9 +8,8 @@
 #include <stdexcept>
 
 #include "balsim/error.hpp"
-#include "balsim/integrators/cvode_integrator.hpp"
+#include "balsim/integrators/integrator.hpp"
 #include "balsim/integrators/legacy_loop.hpp"
-#include "balsim/integrators/rk4_integrator.hpp"
 
 namespace balsim {
 
@@ -77,14 +76,7 @@ class FlightEvents {
 
 }  // namespace
 
-const char* integrator_name(IntegratorKind k) {
-  switch (k) {
-    case IntegratorKind::Cvode: return "cvode";
-    case IntegratorKind::Rk4: return "rk4";
-    case IntegratorKind::Legacy: return "legacy";
-  }
-  return "?";
-}
+const char* integrator_name(IntegratorKind k) { return integrator_info(k).name; }
 
 const std::vector<Column>& trajectory_columns() {
   static const std::vector<Column> cols = {
@@ -142,6 +134,7 @@ Problem make_problem(const SixDof& sys, double sample_dt) {
   p.t_end = v.sim.t_stop_s;
   p.sample_dt = sample_dt > 0.0 ? sample_dt : v.sim.sample_dt_s;
   p.burning = [&prop](double t) { return prop.burning(t); };
+  p.state_names = S.names();
 
   // Named known-time events first; then every other discontinuity as a silent breakpoint.
   std::vector<double> named;
@@ -273,15 +266,17 @@ FlightResult simulate(const SixDof& sys, const RunOptions& opt) {
     res.integration.mode_final = last_mode;
   };
   switch (opt.integrator) {
-    case IntegratorKind::Cvode: res.integration = integrate_cvode(p, opt.cvode, rec); break;
+    case IntegratorKind::Cvode:
+    case IntegratorKind::Erk:
     case IntegratorKind::Rk4: {
-      Rk4Settings rk = opt.rk4;
-      if (rk.dt_burn <= 0.0) rk.dt_burn = v.sim.dt_burn_s;
-      if (rk.dt_coast <= 0.0) rk.dt_coast = v.sim.dt_coast_s;
+      IntegratorSettings is{opt.integrator, opt.cvode, opt.erk, opt.rk4};
+      if (is.rk4.dt_burn <= 0.0) is.rk4.dt_burn = v.sim.dt_burn_s;
+      if (is.rk4.dt_coast <= 0.0) is.rk4.dt_coast = v.sim.dt_coast_s;
       try {
-        res.integration = integrate_rk4(p, rk, rec);
+        res.integration = integrate(p, is, rec);
       } catch (const OutOfModelRange& e) {
-        step_failed("rk4", e);
+        if (integrator_info(opt.integrator).adaptive) throw;
+        step_failed(integrator_name(opt.integrator), e);
       }
       break;
     }

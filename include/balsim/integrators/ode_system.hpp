@@ -98,6 +98,9 @@ struct Problem {
   /// For fixed-step methods: is any motor burning on the step that starts at t
   /// (picks dt_burn vs dt_coast). Empty → always the coast step.
   std::function<bool(double t)> burning;
+  /// Optional names of the state components (failure messages name the components with the
+  /// largest weighted local errors); empty → y[i].
+  std::vector<std::string> state_names;
 };
 
 /// All state-event values at (t, y; branch): Problem::g_all if set, else each g in turn.

@@ -1,9 +1,12 @@
 // balsim — integrator settings: plain structs with defaults (no SUNDIALS types here).
 #pragma once
 
+#include <string>
+
 namespace balsim {
 
-enum class IntegratorKind { Cvode, Rk4, Legacy };
+/// The integrators; chosen by name through integrators/integrator.hpp.
+enum class IntegratorKind { Cvode, Rk4, Legacy, Erk };
 
 struct CvodeSettings {
   enum class Method { Adams, Bdf };
@@ -18,6 +21,21 @@ struct CvodeSettings {
   /// (src/integrators/fast_nvector.hpp). Results are bit-identical either way; this exists
   /// for that test and for benchmarks.
   bool stock_vector_kernels = false;
+};
+
+/// SUNDIALS ARKODE ERKStep: an explicit embedded Runge–Kutta pair with error control
+/// (integrators/erk_integrator.cpp, docs/integrators.md).
+struct ErkSettings {
+  /// The embedded table, by its ARKODE name without the prefix, lower case with dashes
+  /// (erk_table_names(): e.g. "dormand-prince-7-4-5" = ARKODE_DORMAND_PRINCE_7_4_5: 7 stages,
+  /// embedding order 4, order 5).
+  std::string table = "dormand-prince-7-4-5";
+  double rtol = 1e-10;       ///< relative tolerance
+  double atol = 1e-8;        ///< absolute tolerance, every component (SI units)
+  long max_steps = 2000000;  ///< most steps between two outputs
+  double h_init = 0.0;       ///< 0 → ARKODE's own estimate
+  double h_max = 0.0;        ///< 0 → unlimited
+  bool stock_vector_kernels = false;  ///< as CvodeSettings::stock_vector_kernels
 };
 
 struct Rk4Settings {

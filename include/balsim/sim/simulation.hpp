@@ -25,6 +25,7 @@ namespace balsim {
 struct RunOptions {
   IntegratorKind integrator = IntegratorKind::Cvode;
   CvodeSettings cvode;
+  ErkSettings erk;                  ///< --integrator erk
   Rk4Settings rk4{0.0, 0.0, true};  ///< dt_burn/dt_coast ≤ 0 → the vehicle file's DEL2/DEL1
   double sample_dt = 0.0;   ///< 0 → the vehicle file's sample_dt_s
   LegacySettings legacy;    ///< --integrator legacy; output_dt ≤ 0 → sample_dt

@@ -1,0 +1,218 @@
+// balsim — ARKODE ERKStep as a Stepper of the event driver (event_driver.hpp):
+//  * ERKStepEvolve in ARK_ONE_STEP mode towards the segment end, which is its stop time
+//    (ERKStepSetStopTime); at every discontinuity and after every state jump the driver
+//    re-initialises it with ERKStepReset (a one-step method loses nothing but its step-size
+//    history there).
+//  * State events are ARKODE's root functions (directions via ERKStepSetRootDirection),
+//    samples and located states come from ERKStepGetDky (ARKODE's Hermite interpolant of
+//    the last step).
+//  * A failed step: the state is ARKODE's last completed step if it took one since the
+//    last reset, else the driver's last good state; the message names the state components
+//    with the largest weighted local errors (ERKStepGetEstLocalErrors × ERKStepGetErrWeights).
+#include "balsim/integrators/erk_integrator.hpp"
+
+#include <algorithm>
+#include <optional>
+#include <utility>
+
+#include "event_driver.hpp"
+#include "fast_nvector.hpp"
+#include "integration_common.hpp"
+#include "sundials_callbacks.hpp"
+#include "sundials_handles.hpp"
+
+namespace balsim {
+namespace {
+
+/// ErkSettings::table names → ARKODE's table IDs (every ERK table SUNDIALS 6.4.1 ships).
+const std::vector<std::pair<std::string, ARKODE_ERKTableID>>& erk_tables() {
+  static const std::vector<std::pair<std::string, ARKODE_ERKTableID>> t = {
+      {"heun-euler-2-1-2", ARKODE_HEUN_EULER_2_1_2},
+      {"bogacki-shampine-4-2-3", ARKODE_BOGACKI_SHAMPINE_4_2_3},
+      {"ark324l2sa-erk-4-2-3", ARKODE_ARK324L2SA_ERK_4_2_3},
+      {"zonneveld-5-3-4", ARKODE_ZONNEVELD_5_3_4},
+      {"ark436l2sa-erk-6-3-4", ARKODE_ARK436L2SA_ERK_6_3_4},
+      {"sayfy-aburub-6-3-4", ARKODE_SAYFY_ABURUB_6_3_4},
+      {"cash-karp-6-4-5", ARKODE_CASH_KARP_6_4_5},
+      {"fehlberg-6-4-5", ARKODE_FEHLBERG_6_4_5},
+      {"dormand-prince-7-4-5", ARKODE_DORMAND_PRINCE_7_4_5},
+      {"ark548l2sa-erk-8-4-5", ARKODE_ARK548L2SA_ERK_8_4_5},
+      {"verner-8-5-6", ARKODE_VERNER_8_5_6},
+      {"fehlberg-13-7-8", ARKODE_FEHLBERG_13_7_8},
+      {"knoth-wolke-3-3", ARKODE_KNOTH_WOLKE_3_3},
+      {"ark437l2sa-erk-7-3-4", ARKODE_ARK437L2SA_ERK_7_3_4},
+      {"ark548l2sab-erk-8-4-5", ARKODE_ARK548L2SAb_ERK_8_4_5}};
+  return t;
+}
+
+ARKODE_ERKTableID table_id(const std::string& name) {
+  for (const auto& [n, id] : erk_tables())
+    if (n == name) return id;
+  return ARKODE_ERK_NONE;
+}
+
+}  // namespace
+
+const std::vector<std::string>& erk_table_names() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> v;
+    for (const auto& e : erk_tables()) v.push_back(e.first);
+    return v;
+  }();
+  return names;
+}
+
+void validate_erk_settings(const ErkSettings& s) {
+  if (!(s.rtol > 0.0)) throw InputError("erk.rtol", "must be > 0");
+  if (!(s.atol >= 0.0)) throw InputError("erk.atol", "must be >= 0");
+  if (s.max_steps <= 0) throw InputError("erk.max_steps", "must be > 0");
+  if (!(s.h_init >= 0.0)) throw InputError("erk.h_init", "must be >= 0 (0 = automatic)");
+  if (!(s.h_max >= 0.0)) throw InputError("erk.h_max", "must be >= 0 (0 = unlimited)");
+  if (table_id(s.table) == ARKODE_ERK_NONE) {
+    std::string all;
+    for (const auto& n : erk_table_names()) all += (all.empty() ? "" : ", ") + n;
+    throw InputError("erk.table", "'" + s.table + "' is not an ERK table of SUNDIALS 6.4 (" + all + ")");
+  }
+}
+
+namespace detail {
+namespace {
+
+/// Owns every ARKODE object of one run; members are destroyed in reverse order.
+class ErkStepper final : public Stepper {
+ public:
+  explicit ErkStepper(const ErkSettings& s) : s_(s) {}
+  const char* name() const override { return "erk"; }
+  void start(double t0, ConstVec y0) override {
+    cb_.attach(*problem_, *branch_);
+    t_ = t0;
+    const auto n = static_cast<sunindextype>(y0.size());
+    SUNContext raw_ctx = nullptr;
+    check(SUNContext_Create(nullptr, &raw_ctx), "SUNContext_Create", t0);
+    ctx_.reset(raw_ctx);
+    y_.reset(require(N_VNew_Serial(n, ctx_.get()), "N_VNew_Serial", t0));
+    if (!s_.stock_vector_kernels) use_fast_serial_kernels(y_.get());
+    std::copy(y0.begin(), y0.end(), N_VGetArrayPointer(y_.get()));
+    dense_.reset(require(N_VClone(y_.get()), "N_VClone", t0));
+    mem_.reset(require(ERKStepCreate(sundials_rhs, t0, y_.get(), ctx_.get()), "ERKStepCreate", t0));
+    void* m = mem_.get();
+    const auto ck = [&](int flag, const char* call) { check(flag, call, t0, cb_.message, FlagFamily::Arkode); };
+    ck(ERKStepSetErrHandlerFn(m, sundials_error_handler, &cb_), "ERKStepSetErrHandlerFn");
+    ck(ERKStepSetUserData(m, &cb_), "ERKStepSetUserData");
+    ck(ERKStepSStolerances(m, s_.rtol, s_.atol), "ERKStepSStolerances");
+    ck(ERKStepSetTableNum(m, table_id(s_.table)), "ERKStepSetTableNum");
+    ck(ERKStepSetMaxNumSteps(m, s_.max_steps), "ERKStepSetMaxNumSteps");
+    if (s_.h_init > 0.0) ck(ERKStepSetInitStep(m, s_.h_init), "ERKStepSetInitStep");
+    if (s_.h_max > 0.0) ck(ERKStepSetMaxStep(m, s_.h_max), "ERKStepSetMaxStep");
+    const auto& ev = problem_->state_events;
+    if (!ev.empty()) {
+      ck(ERKStepRootInit(m, static_cast<int>(ev.size()), sundials_roots), "ERKStepRootInit");
+      std::vector<int> dir;
+      for (const auto& e : ev) dir.push_back(static_cast<int>(e.direction));
+      ck(ERKStepSetRootDirection(m, dir.data()), "ERKStepSetRootDirection");
+      ck(ERKStepSetNoInactiveRootWarn(m), "ERKStepSetNoInactiveRootWarn");
+    }
+  }
+  void reinit(double t) override {
+    check(ERKStepReset(mem_.get(), t, y_.get()), "ERKStepReset", t, cb_.message, FlagFamily::Arkode);
+    t_ = t;
+    steps_since_reset_ = 0;
+  }
+  void set_stop_time(double t_stop) override {
+    check(ERKStepSetStopTime(mem_.get(), t_stop), "ERKStepSetStopTime", t_, cb_.message, FlagFamily::Arkode);
+  }
+  StepResult step(double t_stop) override {
+    double tret = t_;
+    const int flag = ERKStepEvolve(mem_.get(), t_stop, y_.get(), &tret, ARK_ONE_STEP);
+    if (cb_.error) std::rethrow_exception(cb_.error);
+    StepResult r;
+    if (flag < 0) {
+      const std::string why = cb_.failure_reason(local_error_report());  // before recovery overwrites it
+      r.failed = true;
+      r.t = recover(r.use_last_good);
+      try {
+        check(flag, "ERKStepEvolve", r.t, why, FlagFamily::Arkode);
+      } catch (const SolverError& e) {
+        r.message = e.what();
+      }
+      return r;
+    }
+    cb_.range_message.clear();
+    ++steps_since_reset_;
+    last_good_t_ = tret;
+    t_ = tret;
+    r.t = tret;
+    r.root = flag == ARK_ROOT_RETURN;
+    r.at_stop = flag == ARK_TSTOP_RETURN;
+    return r;
+  }
+  Vec y() override { return Vec(N_VGetArrayPointer(y_.get()), cb_.n); }
+  ConstVec dense(double t, double) override {
+    check(ERKStepGetDky(mem_.get(), t, 0, dense_.get()), "ERKStepGetDky", t, cb_.message, FlagFamily::Arkode);
+    return ConstVec(N_VGetArrayPointer(dense_.get()), cb_.n);
+  }
+  bool finds_roots() const override { return true; }
+  void root_info(std::span<int> out) override {
+    check(ERKStepGetRootInfo(mem_.get(), out.data()), "ERKStepGetRootInfo", t_, cb_.message, FlagFamily::Arkode);
+  }
+  bool restarts_at_discontinuities() const override { return true; }
+  long max_steps() const override { return s_.max_steps; }
+  void too_much_work(double t) override {
+    check(ARK_TOO_MUCH_WORK, "ERKStepEvolve", t,
+          std::to_string(s_.max_steps) + " steps taken since the last output time (ErkSettings::max_steps)",
+          FlagFamily::Arkode);
+  }
+  /// ERKStep's counters are cumulative over resets: read once, at the end.
+  void harvest() override {
+    if (!mem_) return;
+    void* m = mem_.get();
+    long v = 0;
+    if (ERKStepGetNumSteps(m, &v) == ARK_SUCCESS) stats_->steps += v;
+    if (ERKStepGetNumRhsEvals(m, &v) == ARK_SUCCESS) stats_->rhs_evals += v;
+    if (ERKStepGetNumErrTestFails(m, &v) == ARK_SUCCESS) stats_->error_test_failures += v;
+    if (ERKStepGetNumGEvals(m, &v) == ARK_SUCCESS) stats_->root_evals += v;
+  }
+  std::string local_error_report() override {
+    if (!mem_) return {};
+    N_Vector ele = dense_.get(), w = nullptr;
+    VectorOwner weights(N_VClone(y_.get()));
+    w = weights.get();
+    if (w == nullptr || ERKStepGetEstLocalErrors(mem_.get(), ele) != ARK_SUCCESS ||
+        ERKStepGetErrWeights(mem_.get(), w) != ARK_SUCCESS)
+      return {};
+    return largest_weighted_errors(*problem_, ConstVec(N_VGetArrayPointer(ele), cb_.n),
+                                   ConstVec(N_VGetArrayPointer(w), cb_.n));
+  }
+
+ private:
+  double recover(bool& use_last_good) {
+    if (steps_since_reset_ > 0) {
+      double tn = 0.0;
+      if (ERKStepGetCurrentTime(mem_.get(), &tn) == ARK_SUCCESS &&
+          ERKStepGetDky(mem_.get(), tn, 0, y_.get()) == ARK_SUCCESS)
+        return tn;
+    }
+    use_last_good = true;
+    return t_;
+  }
+
+  ErkSettings s_;
+  CallbackData cb_;
+  double t_ = 0.0, last_good_t_ = 0.0;
+  long steps_since_reset_ = 0;
+  ContextOwner ctx_;
+  VectorOwner y_, dense_;
+  ErkMemOwner mem_;
+};
+
+}  // namespace
+}  // namespace detail
+
+IntegrationResult integrate_erk(const Problem& p, const ErkSettings& s, const Recorder& rec) {
+  detail::validate_problem(p);
+  validate_erk_settings(s);
+  detail::ErkStepper st(s);
+  return detail::drive(p, st, rec);
+}
+
+}  // namespace balsim

@@ -1,0 +1,433 @@
+// balsim — the one event driver over a Stepper (rules in event_driver.hpp and
+// docs/integrators.md).
+#include "event_driver.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "balsim/error.hpp"
+#include "integration_common.hpp"
+
+namespace balsim::detail {
+
+void Stepper::project(Vec y) {
+  scratch_.resize(y.size());
+  stats_->max_projection =
+      std::max(stats_->max_projection, project_measured(*problem_->system, y, scratch_));
+}
+
+namespace {
+
+constexpr double kEventTimeTol = 1e-12;  ///< bracket width for driver-located events [s]
+constexpr int kIllinoisIterations = 30;  ///< then plain bisection (guaranteed to finish)
+constexpr int kMaxLocateIterations = 200;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+/// Two reports of one event closer than this in time are the same report.
+double duplicate_window(double t) noexcept { return 1e-12 * std::max(1.0, std::abs(t)); }
+
+/// Is g strictly on the side that the direction leads to (the zero-start rule)?
+bool strictly_beyond(Direction d, double g) noexcept {
+  switch (d) {
+    case Direction::Rising: return g > 0.0;
+    case Direction::Falling: return g < 0.0;
+    case Direction::Either: return g != 0.0;
+  }
+  return false;
+}
+
+class Driver {
+ public:
+  Driver(const Problem& p, Stepper& st, const Recorder& rec)
+      : p_(p), st_(st), n_(p.y0.size()), m_(p.state_events.size()), out_(rec, res_.events),
+        tev_(sorted_time_events(p)), grid_(p.t0, p.t_end, p.sample_dt), y_good_(n_),
+        g_lo_(m_), g_hi_(m_), zero_(m_, 0), fired_t_(m_, kNaN), roots_(m_, 0), y_ev_(n_ * m_),
+        tau_(m_) {
+    branch_.mode = p.mode0;
+    st_.bind(p, branch_, res_.stats);
+  }
+  IntegrationResult run();
+
+ private:
+  enum class Next { Continue, SegmentEnd, Terminal, Done };
+  struct Item {
+    double t;
+    int order;  ///< ties: 0 sample, 1 state event, 2 time event
+    std::size_t index;
+  };
+  struct Crossing {
+    std::size_t i;
+    double t;
+  };
+
+  Next after_step(const StepResult& r, bool null_step);
+  Next fire_at_step_start(const std::vector<std::size_t>& fire, bool& discarded);
+  void locate(std::size_t i, double t_a, double h, double g_lo, double g_hi);
+  void restart();
+  void eval_g(double t, ConstVec y, std::vector<double>& g) {
+    event_values(p_, t, y, branch_, g);
+    ++res_.stats.root_evals;
+  }
+  void set_zero_flags(const std::vector<double>& g) {
+    for (std::size_t i = 0; i < m_; ++i) zero_[i] = g[i] == 0.0 && !fired_near(i, t_);
+  }
+  bool fired_near(std::size_t i, double t) const {
+    return std::abs(t - fired_t_[i]) <= duplicate_window(t);
+  }
+  void project(Vec y) { st_.project(y); }
+  void save_good() {
+    t_good_ = t_;
+    const ConstVec y = st_.y();
+    std::copy(y.begin(), y.end(), y_good_.begin());
+  }
+  void act(const EventHandler& h, bool terminal, const std::string& name, bool& handled, bool& term) {
+    if (h) {
+      h(t_, st_.y(), branch_.mode);
+      handled = true;
+    }
+    if (terminal && !term) {
+      term = true;
+      terminal_name_ = name;
+    }
+  }
+  Vec event_state(std::size_t i) { return Vec(y_ev_.data() + i * n_, n_); }
+  IntegrationResult finish(Status s, std::string message, ConstVec y);
+  IntegrationResult run_steps(std::vector<double>& y0);
+
+  const Problem& p_;
+  Stepper& st_;
+  std::size_t n_, m_;
+  IntegrationResult res_;
+  Emitter out_;
+  std::vector<const TimeEvent*> tev_;
+  std::size_t ti_ = 0;  ///< first time event not yet processed
+  SampleGrid grid_;
+  Branch branch_;
+  double t_ = 0.0, t_good_ = 0.0, seg_end_ = 0.0;
+  std::vector<double> y_good_, g_lo_, g_hi_;
+  std::vector<char> zero_;        ///< g exactly 0 since the last (re)start
+  std::vector<double> fired_t_;   ///< time each event last fired (NaN: never)
+  std::vector<int> roots_;
+  std::vector<double> y_ev_, tau_;
+  std::vector<Crossing> crossings_;
+  std::vector<Item> items_;
+  std::vector<std::size_t> pending_time_, zero_fire_;
+  bool zero_check_pending_ = false;  ///< finds_roots(): evaluate g at the restart before stepping
+  bool stop_set_ = false;
+  long steps_since_output_ = 0;
+  std::string terminal_name_;
+  std::chrono::steady_clock::time_point wall0_ = std::chrono::steady_clock::now();
+};
+
+/// Locates event i inside (0, h] of the step from t_a by Illinois regula falsi on the stepper's
+/// dense output (bisection after 30 iterations) until the bracket is ≤ 1e-12 s; the reported
+/// time is the bracket end on the crossed side. No early exit on g == 0: g may be 0 on a whole
+/// interval (a step function); the bracket is shrunk regardless, so the first zero is found.
+void Driver::locate(std::size_t i, double t_a, double h, double g_lo, double g_hi) {
+  const StateEvent& ev = p_.state_events[i];
+  const auto crossed = [g_lo](double f) { return g_lo < 0.0 ? f >= 0.0 : f <= 0.0; };
+  const Vec yb = event_state(i);  // state at the crossed end b of the bracket
+  const ConstVec y_end = st_.y();
+  std::copy(y_end.begin(), y_end.end(), yb.begin());
+  double a = 0.0, fa = g_lo, b = h, fb = g_hi;
+  int side = 0;  // which end moved last: -1 = b, +1 = a (Illinois bookkeeping)
+  for (int it = 0; it < kMaxLocateIterations && b - a > kEventTimeTol; ++it) {
+    double c = it < kIllinoisIterations ? b - fb * (b - a) / (fb - fa) : 0.5 * (a + b);
+    if (!(c > a && c < b)) c = 0.5 * (a + b);
+    const ConstVec yc = st_.dense(t_a + c, c);
+    const double fc = ev.g(t_a + c, yc, branch_);
+    ++res_.stats.root_evals;
+    if (crossed(fc)) {
+      b = c;
+      fb = fc;
+      std::copy(yc.begin(), yc.end(), yb.begin());
+      if (side == -1) fa *= 0.5;
+      side = -1;
+    } else {
+      a = c;
+      fa = fc;
+      if (side == +1) fb *= 0.5;
+      side = +1;
+    }
+  }
+  tau_[i] = b;
+}
+
+/// Re-initialises the stepper at (t_, y()) and re-reads the event functions there: a state jump
+/// made by a handler is not a crossing.
+void Driver::restart() {
+  st_.reinit(t_);
+  ++res_.stats.restarts;
+  stop_set_ = false;
+  if (st_.finds_roots()) {
+    zero_check_pending_ = true;  // on the next segment's branch, just before the next step
+  } else {
+    eval_g(t_, st_.y(), g_lo_);
+    set_zero_flags(g_lo_);
+  }
+}
+
+/// The zero-start rule: events in `fire` were exactly 0 at the step start t_good_ and are now
+/// strictly beyond it; they fire at t_good_ with the state there. If one of them acts, the
+/// step is discarded and the run restarts (or ends) there.
+Driver::Next Driver::fire_at_step_start(const std::vector<std::size_t>& fire, bool& discarded) {
+  const auto& ev = p_.state_events;
+  const bool acting = std::any_of(fire.begin(), fire.end(),
+                                  [&](std::size_t i) { return ev[i].handler || ev[i].terminal; });
+  for (std::size_t i : fire) {
+    out_.event(ev[i].name, t_good_, y_good_, branch_.mode);
+    fired_t_[i] = t_good_;
+  }
+  discarded = acting;
+  if (!acting) return Next::Continue;  // recorded; the step itself stands
+  t_ = t_good_;
+  const Vec y = st_.y();
+  std::copy(y_good_.begin(), y_good_.end(), y.begin());
+  bool handled = false, terminal = false;
+  for (std::size_t i : fire) act(ev[i].handler, ev[i].terminal, ev[i].name, handled, terminal);
+  if (terminal) return Next::Terminal;
+  project(y);
+  save_good();
+  restart();
+  return Next::Continue;
+}
+
+Driver::Next Driver::after_step(const StepResult& r, bool null_step) {
+  const auto& sev = p_.state_events;
+  const bool honours = st_.honours_stop_times();
+  const double t_a = t_;
+  double t_b = r.t;
+  const bool reached = r.at_stop || t_b >= seg_end_;
+  if (reached && honours) t_b = seg_end_;
+  const ConstVec yb = st_.y();
+
+  // State events in (t_a, t_b], and the zero-start rule.
+  crossings_.clear();
+  zero_fire_.clear();
+  if (!null_step) {
+    const bool any_zero = std::any_of(zero_.begin(), zero_.end(), [](char z) { return z != 0; });
+    if (!st_.finds_roots() || any_zero) eval_g(t_b, yb, g_hi_);
+    for (std::size_t i = 0; i < m_; ++i) {
+      if (!zero_[i] || g_hi_[i] == 0.0) continue;
+      zero_[i] = 0;
+      if (strictly_beyond(sev[i].direction, g_hi_[i])) zero_fire_.push_back(i);
+    }
+    if (!zero_fire_.empty()) {
+      bool discarded = false;
+      const Next nx = fire_at_step_start(zero_fire_, discarded);
+      if (discarded) return nx;
+    }
+    if (st_.finds_roots()) {
+      if (r.root) {
+        st_.root_info(roots_);
+        for (std::size_t i = 0; i < m_; ++i)
+          if (roots_[i] != 0 && !fired_near(i, t_b)) {
+            crossings_.push_back({i, t_b});
+            std::copy(yb.begin(), yb.end(), event_state(i).begin());
+          }
+      }
+    } else {
+      for (std::size_t i = 0; i < m_; ++i) {
+        if (!crosses(sev[i].direction, g_lo_[i], g_hi_[i])) continue;
+        locate(i, t_a, t_b - t_a, g_lo_[i], g_hi_[i]);
+        crossings_.push_back({i, t_a + tau_[i]});
+      }
+    }
+  }
+  if (r.root) steps_since_output_ = 0;
+
+  // The step ends at the earliest event that acts or terminates.
+  double t_cut = t_b;
+  for (const Crossing& c : crossings_)
+    if (sev[c.i].handler || sev[c.i].terminal) t_cut = std::min(t_cut, c.t);
+  const bool time_events_due = !honours || reached;
+  const double tol_b = same_time_tolerance(t_b, t_b);
+  if (time_events_due)
+    for (std::size_t j = ti_; j < tev_.size() && tev_[j]->t <= t_b + tol_b; ++j)
+      if (tev_[j]->terminal) {
+        t_cut = std::min(t_cut, tev_[j]->t);
+        break;
+      }
+
+  // Everything in (t_a, t_cut], in time order (times within a few ulps of the step end count
+  // as the step end), each with the state before any handler.
+  const double tol_cut = same_time_tolerance(t_cut, t_cut);
+  items_.clear();
+  for (; !grid_.done() && grid_.next() <= t_cut + tol_cut; grid_.advance()) items_.push_back({grid_.next(), 0, 0});
+  for (const Crossing& c : crossings_)
+    if (c.t <= t_cut) items_.push_back({c.t, 1, c.i});
+  if (time_events_due)
+    for (; ti_ < tev_.size() && tev_[ti_]->t <= t_cut + tol_cut; ++ti_) items_.push_back({tev_[ti_]->t, 2, ti_});
+  // Stepper-located steps (CVODE, ARKODE) count every time within a few ulps of the step end as
+  // the step end (a grid time 14.100000000000001 sorts before the burnout at 14.1); bracketed
+  // steps (RK4) sort by the times themselves. Both keep the outputs of the per-integrator
+  // loops this driver replaced byte for byte.
+  const bool snap = st_.finds_roots();
+  const auto key = [&](double t) { return snap && t_b - t <= tol_b ? t_b : t; };
+  std::sort(items_.begin(), items_.end(), [&](const Item& a, const Item& b) {
+    const double ka = key(a.t), kb = key(b.t);
+    return ka != kb ? ka < kb : (a.order != b.order ? a.order < b.order : a.index < b.index);
+  });
+  pending_time_.clear();
+  for (const Item& it : items_) {
+    ConstVec ys = yb;
+    if (it.order == 1) ys = event_state(it.index);
+    else if (snap ? t_b - it.t > tol_b : it.t < t_b - tol_b) ys = st_.dense(it.t, it.t - t_a);
+    if (it.order == 0) {
+      out_.record(RecordKind::Sample, it.t, ys, branch_.mode);
+      steps_since_output_ = 0;
+    } else if (it.order == 1) {
+      out_.event(sev[it.index].name, it.t, ys, branch_.mode);
+      fired_t_[it.index] = it.t;
+    } else {
+      if (!tev_[it.index]->name.empty()) out_.event(tev_[it.index]->name, it.t, ys, branch_.mode);
+      pending_time_.push_back(it.index);
+    }
+  }
+
+  // The new start: the step end, the acting state event, or a terminal time event inside the step.
+  const bool cut = t_cut < t_b;
+  if (cut) {
+    const Vec y = st_.y();
+    auto k = std::find_if(crossings_.begin(), crossings_.end(), [&](const Crossing& c) { return c.t == t_cut; });
+    const ConstVec ys = k != crossings_.end() ? ConstVec(event_state(k->i)) : st_.dense(t_cut, t_cut - t_a);
+    std::copy(ys.begin(), ys.end(), y.begin());
+  }
+  t_ = cut ? t_cut : t_b;
+
+  bool handled = false, terminal = false;
+  for (std::size_t j : pending_time_) act(tev_[j]->handler, tev_[j]->terminal, tev_[j]->name, handled, terminal);
+  for (const Item& it : items_)
+    if (it.order == 1) act(sev[it.index].handler, sev[it.index].terminal, sev[it.index].name, handled, terminal);
+  if (terminal) return Next::Terminal;
+  const bool discontinuity = !pending_time_.empty() && st_.restarts_at_discontinuities();
+  if (handled || discontinuity) project(st_.y());
+  save_good();
+  if ((handled || cut || discontinuity) && t_ < p_.t_end) {
+    restart();
+  } else if (!st_.finds_roots() && !null_step) {
+    std::swap(g_lo_, g_hi_);
+  }
+  if (reached && !cut) return t_ >= p_.t_end ? Next::Done : Next::SegmentEnd;
+  return Next::Continue;
+}
+
+IntegrationResult Driver::finish(Status s, std::string message, ConstVec y) {
+  st_.harvest();
+  out_.record(RecordKind::Final, t_, y, branch_.mode);
+  res_.status = s;
+  res_.message = std::move(message);
+  res_.t_final = t_;
+  res_.y_final.assign(y.begin(), y.end());
+  res_.mode_final = branch_.mode;
+  res_.stats.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0_).count();
+  return std::move(res_);
+}
+
+IntegrationResult Driver::run_steps(std::vector<double>& y0) {
+  st_.start(t_, y0);
+  save_good();
+  if (st_.finds_roots()) {
+    zero_check_pending_ = true;
+  } else {
+    eval_g(t_, st_.y(), g_lo_);
+    set_zero_flags(g_lo_);
+  }
+  double seg_start = t_;
+  for (;;) {
+    seg_end_ = st_.honours_stop_times() && ti_ < tev_.size() ? tev_[ti_]->t : p_.t_end;
+    branch_.t = 0.5 * (seg_start + seg_end_);
+    stop_set_ = false;
+    steps_since_output_ = 0;
+    for (;;) {
+      if (zero_check_pending_) {  // g at the (re)start, on the branch of the coming step
+        eval_g(t_, st_.y(), g_lo_);
+        set_zero_flags(g_lo_);
+        zero_check_pending_ = false;
+      }
+      StepResult r;
+      const bool null_step = seg_end_ - t_ <= same_time_tolerance(t_, seg_end_);
+      if (null_step) {  // already there (a restart on the segment end)
+        r.t = seg_end_;
+        r.at_stop = true;
+      } else {
+        if (!stop_set_) {
+          st_.set_stop_time(seg_end_);
+          stop_set_ = true;
+        }
+        if (st_.max_steps() > 0 && steps_since_output_ >= st_.max_steps()) st_.too_much_work(t_);
+        r = st_.step(seg_end_);
+        if (r.failed) {
+          t_ = r.t;
+          if (r.use_last_good) {
+            const Vec y = st_.y();
+            std::copy(y_good_.begin(), y_good_.end(), y.begin());
+          }
+          return finish(Status::SolverFailure, r.message, st_.y());
+        }
+        ++steps_since_output_;
+      }
+      const Next nx = after_step(r, null_step);
+      if (nx == Next::Terminal) return finish(Status::TerminalEvent, terminal_name_, st_.y());
+      if (nx == Next::Done) return finish(Status::Ok, {}, st_.y());
+      if (nx == Next::SegmentEnd) {
+        seg_start = t_;
+        break;
+      }
+    }
+  }
+}
+
+IntegrationResult Driver::run() {
+  std::vector<double> y0(p_.y0);
+  t_ = p_.t0;
+  // The initial state and the time events at t0: recorded, then handlers, then projection.
+  project(y0);
+  out_.record(RecordKind::Initial, t_, y0, branch_.mode);
+  const std::size_t first = ti_;
+  while (ti_ < tev_.size() && tev_[ti_]->t <= t_ + same_time_tolerance(t_, tev_[ti_]->t)) ++ti_;
+  bool terminal = false;
+  for (std::size_t j = first; j < ti_; ++j)
+    if (!tev_[j]->name.empty()) out_.event(tev_[j]->name, t_, y0, branch_.mode);
+  for (std::size_t j = first; j < ti_; ++j) {
+    if (tev_[j]->handler) tev_[j]->handler(t_, y0, branch_.mode);
+    if (tev_[j]->terminal && !terminal) {
+      terminal = true;
+      terminal_name_ = tev_[j]->name;
+    }
+  }
+  if (terminal) return finish(Status::TerminalEvent, terminal_name_, y0);
+  if (ti_ > first) project(y0);
+  try {
+    return run_steps(y0);
+  } catch (const SolverError& e) {
+    return finish(Status::SolverFailure, e.what(), st_.y());
+  } catch (const OutOfModelRange& e) {
+    if (!st_.fixed_step()) throw;
+    // A fixed step cannot be retried smaller: the run ends on the latest state it reached —
+    // the last step's end, or a partial step recorded inside the failing step — keeping every
+    // row and counter computed so far.
+    const double t_step = t_good_;
+    t_ = t_good_;
+    std::vector<double> y = y_good_;
+    if (out_.last_t() > t_good_) {
+      t_ = out_.last_t();
+      y = out_.last_y();
+      branch_.mode = out_.last_mode();
+    }
+    return finish(Status::SolverFailure, step_left_model_range(st_.name(), t_step, e.what()), y);
+  }
+}
+
+}  // namespace
+
+IntegrationResult drive(const Problem& p, Stepper& stepper, const Recorder& rec) {
+  validate_problem(p);
+  Driver d(p, stepper, rec);
+  return d.run();
+}
+
+}  // namespace balsim::detail

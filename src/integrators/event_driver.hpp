@@ -1,0 +1,36 @@
+// balsim — private: THE event driver. Every integrator over a balsim::Problem (CVODE, ARKODE
+// ERK, RK4) is a Stepper (stepper.hpp) run by this one loop; docs/integrators.md describes
+// the rules, which are the same for every stepper:
+//  * Segments: the run is cut at every TimeEvent time; in a segment [ta, tb] the rhs sees
+//    Branch{t = (ta+tb)/2, mode} and the stepper never steps past tb (its stop time), so an
+//    evaluation at tb uses the left piece. (Unaligned RK4 does not honour stop times: its
+//    steps straddle the time events, whose handlers then act at the end of that step.)
+//  * After each step [t_a, t_b]: state events are found — by the stepper (CVODE/ARKODE
+//    rootfinding, directions honoured) or bracketed here between the step ends (a sign change
+//    of g in the event's direction, located on the stepper's dense output to 1e-12 s). The
+//    step is cut at the earliest event that acts (has a handler) or is terminal.
+//  * Everything in (t_a, t_cut] is recorded in time order, ties as sample, state event, time
+//    event, each with the state before any handler (samples come from dense output, never
+//    from extra steps). Then the time events' handlers run, then the state events', in
+//    input order. A terminal event ends the run there.
+//  * A state changed by a handler is projected (OdeSystem::project) and the stepper restarts
+//    there; multistep steppers also restart at every discontinuity.
+//  * Events that start at zero: a g that is exactly 0 at a (re)start (or stays exactly 0 over
+//    steps since then) and is strictly on its direction's side after the next step fires at
+//    the time it was last 0: its handler runs there, the step is discarded, the integration
+//    restarts from that state. A g that is identically 0 never fires; an event never fires
+//    twice at one time.
+//  * A solver failure ends the run with Status::SolverFailure, the last good state and
+//    everything recorded up to it; exceptions from rhs/g propagate (fixed-step steppers: an
+//    OutOfModelRange ends the run as a failure on the latest state reached).
+#pragma once
+
+#include "balsim/integrators/ode_system.hpp"
+#include "stepper.hpp"
+
+namespace balsim::detail {
+
+/// Validates p, binds and runs the stepper over p, sending records to rec.
+IntegrationResult drive(const Problem& p, Stepper& stepper, const Recorder& rec);
+
+}  // namespace balsim::detail

@@ -1,0 +1,96 @@
+// balsim — private: the extern "C" callbacks shared by the CVODE and ARKODE ERKStep
+// steppers (same signatures: CVRhsFn = ARKRhsFn, CVRootFn = ARKRootFn, error handlers) and
+// their user data. Every callback catches every exception: a recoverable OutOfModelRange
+// from the rhs returns 1 (the solver retries a smaller step), anything else is kept and
+// rethrown by the stepper after the solver returns.
+#pragma once
+
+#include <exception>
+#include <string>
+
+#include <nvector/nvector_serial.h>
+
+#include "balsim/error.hpp"
+#include "balsim/integrators/ode_system.hpp"
+
+namespace balsim::detail {
+
+/// CVODE / ARKODE user data: everything the callbacks need, nothing they own.
+struct CallbackData {
+  const OdeSystem* sys = nullptr;
+  const Problem* problem = nullptr;  ///< its state events are the root functions
+  std::size_t n = 0;
+  const Branch* branch = nullptr;  ///< the driver's: current segment's branch (t) and discrete mode
+  std::exception_ptr error;      ///< first exception thrown by a callback
+  std::string message;           ///< last CVODE error message (for SolverError)
+  std::string range_message;     ///< last recoverable OutOfModelRange message from the rhs
+
+  void attach(const Problem& p, const Branch& b) {
+    sys = p.system;
+    problem = &p;
+    n = p.y0.size();
+    branch = &b;
+  }
+  /// Why a step failed: the solver's message, the last recoverable rhs failure, `local` (the
+  /// largest weighted local errors).
+  std::string failure_reason(const std::string& local) const {
+    std::string why = message;
+    if (!range_message.empty()) why += " (last recoverable rhs failure: " + range_message + ")";
+    if (!local.empty()) why += "; " + local;
+    return why;
+  }
+};
+
+extern "C" {
+// After a callback has thrown, every later call fails at once without calling user code.
+// This "sticky" failure matters: CVODE 6.4 treats an rhs failure inside the nonlinear
+// solver as a convergence failure and retries with smaller steps; failing every retry
+// makes it give up after its maxncf (10) attempts at one step instead of
+// creeping up to the throwing time until max_steps.
+static int sundials_rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
+  auto* cb = static_cast<CallbackData*>(user);
+  if (cb->error) return -1;
+  try {
+    cb->sys->rhs(t, ConstVec(N_VGetArrayPointer(y), cb->n), Vec(N_VGetArrayPointer(ydot), cb->n),
+                 *cb->branch);
+    return 0;
+  } catch (const OutOfModelRange& e) {
+    // Recoverable: a trial state outside a model's range; CVODE retries with a smaller step.
+    // Kept so that a final failure can say why.
+    try {
+      cb->range_message = e.what();
+    } catch (...) {
+    }
+    return 1;
+  } catch (...) {
+    if (!cb->error) cb->error = std::current_exception();
+    return -1;  // unrecoverable
+  }
+}
+
+static int sundials_roots(sunrealtype t, N_Vector y, sunrealtype* gout, void* user) {
+  auto* cb = static_cast<CallbackData*>(user);
+  if (cb->error) return -1;
+  try {
+    const auto& p = *cb->problem;
+    event_values(p, t, ConstVec(N_VGetArrayPointer(y), cb->n), *cb->branch,
+                 Vec(gout, p.state_events.size()));
+    return 0;
+  } catch (...) {
+    if (!cb->error) cb->error = std::current_exception();
+    return -1;
+  }
+}
+
+static void sundials_error_handler(int code, const char* /*module*/, const char* /*function*/,
+                                char* msg, void* user) {
+  // Warnings (code > 0) are dropped; errors are kept for the SolverError text.
+  if (code >= 0 || msg == nullptr) return;
+  try {
+    static_cast<CallbackData*>(user)->message = msg;
+  } catch (...) {  // out of memory: the flag name alone will have to do
+  }
+}
+}  // extern "C"
+
+}  // namespace balsim::detail
