@@ -62,7 +62,7 @@ def main():
     for r in d["runs"]:
         if r.get("role", "run") != "run":
             continue
-        cvode = r["integrator"] == "cvode"
+        cvode = r["integrator"] in ("cvode", "erk")  # tolerance sweeps
         step = sig(r["rtol"]) if cvode else sig(r["dt_burn_s"])
         coast = "" if cvode else sig(r["dt_coast_s"], 3)
         cpu = f"{r['cpu_time_s'] * 1e3:.1f}"

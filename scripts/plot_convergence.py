@@ -34,7 +34,9 @@ STYLE = {
     "legacy": dict(color="tab:green", marker="^"),
     "legacy-classic": dict(color="tab:purple", marker="v"),
     "cvode": dict(color="tab:red", marker="D"),
+    "erk": dict(color="tab:gray", marker="P"),
 }
+ADAPTIVE = ("cvode", "erk")  # tolerance sweeps: plotted against their mean step
 EXTRA = [dict(color=c, marker="x") for c in ("tab:brown", "tab:pink", "tab:olive", "tab:cyan")]
 
 
@@ -92,7 +94,7 @@ def draw(ax, pts, label, style, slopes=False):
 
 def reference_slopes(ax, rows, key):
     pts = []
-    for m in {r["method"] for r in rows if r["role"] == "run" and r["method"] != "cvode"}:
+    for m in {r["method"] for r in rows if r["role"] == "run" and r["method"] not in ADAPTIVE}:
         pts += [p for p in series(rows, m, key, lambda r: num(r["dt_burn_s"])) if not p[2]]
     if not pts:
         return
@@ -120,7 +122,7 @@ def figure(rows, title, xlabel, xfun_for, fname, outdir, slopes):
             xf = xfun_for(m)
             if xf is None:
                 continue
-            lab = m + (" (mean step)" if m == "cvode" and slopes else "")
+            lab = m + (" (mean step)" if m in ADAPTIVE and slopes else "")
             draw(ax, series(rows, m, key, xf), lab, style)
         if slopes:
             reference_slopes(ax, rows, key)
@@ -151,7 +153,7 @@ def main(argv):
         print("plot_convergence: no runs in " + argv[1], file=sys.stderr)
         return 1
     figure(rows, "error vs step size (fixed-step: burn step dt; CVODE: mean step)", "step [s]",
-           lambda m: mean_step if m == "cvode" else (lambda r: num(r["dt_burn_s"])), "error_vs_step.png", outdir,
+           lambda m: mean_step if m in ADAPTIVE else (lambda r: num(r["dt_burn_s"])), "error_vs_step.png", outdir,
            True)
     figure(rows, "work-precision: error vs right-hand-side evaluations", "RHS evaluations",
            lambda m: (lambda r: num(r["rhs_evals"])), "work_precision.png", outdir, False)

@@ -245,3 +245,36 @@ BOOST_AUTO_TEST_CASE(unpowered_start_without_rail_ends_at_ground_contact_at_once
     }
   }
 }
+
+// ---- Solver failures: the time with all its digits, the components that failed the error test ----
+
+namespace {
+/// y0' = y0² (y0 = 1/(1 − t): blows up at t = 1), y1' = 0.
+struct BlowUp final : OdeSystem {
+  std::size_t size() const override { return 2; }
+  void rhs(double, ConstVec y, Vec d, const Branch&) const override {
+    d[0] = y[0] * y[0];
+    d[1] = 0.0;
+  }
+};
+using Adaptive = boost::mpl::list<CvodeAdams, CvodeBdf, Erk>;
+}  // namespace
+
+BOOST_AUTO_TEST_CASE_TEMPLATE(solver_failure_names_time_and_worst_components, S, Adaptive) {
+  BlowUp sys;
+  Problem p = make(sys, {1.0, 1.0}, 2.0);
+  p.state_names = {"blowup", "calm"};
+  IntegratorSettings s = S::settings();
+  s.cvode.rtol = s.erk.rtol = 1e-8;
+  s.cvode.max_steps = s.erk.max_steps = 500;  // runs out near the singularity at t = 1
+  const auto r = integrate(p, s, {});
+  BOOST_REQUIRE(r.status == Status::SolverFailure);
+  BOOST_TEST_MESSAGE(r.message);
+  BOOST_TEST(r.t_final > 0.9);  // it got close to the blow-up at t = 1
+  // The time as %.17g (e.g. 0.99999961261838497), not %f's 6 decimals.
+  char t17[32];
+  std::snprintf(t17, sizeof t17, "%.17g", r.t_final);
+  BOOST_TEST(r.message.find(std::string("at t = ") + t17 + " s") != std::string::npos);
+  // The component that grows without bound leads the weighted local errors.
+  BOOST_TEST(r.message.find("largest weighted local errors: blowup") != std::string::npos);
+}

@@ -81,16 +81,22 @@ class OutOfModelRange : public std::domain_error {
   using std::domain_error::domain_error;
 };
 
-/// Integrator failure: names the call, the return flag and the time.
+/// Integrator failure: names the call, the return flag and the time (all 17 digits: a failure
+/// time must identify the step, e.g. 3.1000000000000001 vs 3.1).
 class SolverError : public std::runtime_error {
  public:
   SolverError(std::string call, int flag, double t, const std::string& reason)
-      : std::runtime_error(call + " failed with flag " + std::to_string(flag) + " at t = " +
-                           std::to_string(t) + " s: " + reason),
+      : std::runtime_error(call + " failed with flag " + std::to_string(flag) + " at t = " + full_digits(t) +
+                           " s: " + reason),
         call_(std::move(call)), flag_(flag), t_(t) {}
   const std::string& call() const noexcept { return call_; }
   int flag() const noexcept { return flag_; }
   double t() const noexcept { return t_; }
+  static std::string full_digits(double t) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.17g", t);
+    return b;
+  }
 
  private:
   std::string call_;

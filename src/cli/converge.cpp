@@ -13,6 +13,7 @@
 #include <iostream>
 
 #include "balsim/cli/commands.hpp"
+#include "balsim/integrators/erk_integrator.hpp"
 #include "balsim/error.hpp"
 #include "balsim/io/output.hpp"
 #include "balsim/io/vehicle_loader.hpp"
@@ -34,7 +35,8 @@ struct ConvergeArgs {
   double atol_ratio = 100.0;
   double ref_rtol = 1e-14;
   std::string method = "adams";
-  std::vector<std::string> methods = {"rk4", "rk4-unaligned", "legacy", "cvode"};
+  std::vector<std::string> methods = {"rk4", "rk4-unaligned", "legacy", "cvode", "erk"};
+  std::string erk_table;
   bool quick = false;
   std::string output_dir;
   bool no_plots = false;
@@ -95,10 +97,14 @@ int cmd_converge(const ConvergeArgs& a) {
   s.cvode_method = a.method == "bdf" ? CvodeSettings::Method::Bdf : CvodeSettings::Method::Adams;
   if (a.sample_dt) s.sample_dt_s = *a.sample_dt;
   std::vector<StudyMethod> fixed;
-  bool sweep = false;
+  bool sweep = false, erk_sweep = false;
   for (const auto& name : a.methods) {
     if (name == "cvode") {
       sweep = true;
+      continue;
+    }
+    if (name == "erk") {
+      erk_sweep = true;
       continue;
     }
     bool found = false;
@@ -109,12 +115,14 @@ int cmd_converge(const ConvergeArgs& a) {
       }
     if (!found)
       throw InputError("--methods",
-                       "unknown method '" + name + "' (rk4, rk4-unaligned, legacy, legacy-classic, cvode)");
+                       "unknown method '" + name + "' (rk4, rk4-unaligned, legacy, legacy-classic, cvode, erk)");
   }
   s.fixed_step_methods = fixed;
   if (fixed.empty()) s.dt_burn_s.clear();
+  if (erk_sweep) s.erk_rtols = s.rtols;  // the same tolerance sweep
+  if (!a.erk_table.empty()) s.erk_table = a.erk_table;
   if (!sweep) s.rtols.clear();
-  if (s.dt_burn_s.empty() && s.rtols.empty()) throw InputError("--methods/--dt/--rtol", "nothing to run");
+  if (s.dt_burn_s.empty() && s.rtols.empty() && s.erk_rtols.empty()) throw InputError("--methods/--dt/--rtol", "nothing to run");
   validate(s);
   const fs::path dir = a.output_dir.empty() ? fs::path("out") / fs::path(a.vehicle).stem() / "converge" : fs::path(a.output_dir);
   const std::string script =
@@ -177,10 +185,12 @@ void register_converge(CLI::App& app, Commands& out) {
       ->check(CLI::PositiveNumber);
   cmd->add_option("--method", a->method, "CVODE method for the sweep and the reference: adams (default) | bdf")
       ->check(CLI::IsMember({"adams", "bdf"}));
+  cmd->add_option("--erk-table", a->erk_table, "the erk sweep's embedded table (default " + ErkSettings{}.table + ")")
+      ->check(CLI::IsMember(erk_table_names()));
   cmd->add_option("--methods", a->methods,
                   "methods to run, comma-separated: rk4, rk4-unaligned, legacy (the 1983 loop; skipped when not "
                   "available), legacy-classic (the loop with classic RK4 stages, aligned steps, interpolated end), "
-                  "cvode (default: rk4,rk4-unaligned,legacy,cvode)")
+                  "cvode, erk (ARKODE ERK over the same tolerance sweep) (default: rk4,rk4-unaligned,legacy,cvode,erk)")
       ->delimiter(',');
   cmd->add_option("--sample-dt", a->sample_dt, "the common comparison grid [s] (default: the vehicle file's sample_dt_s)")
       ->check(CLI::PositiveNumber);

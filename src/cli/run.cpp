@@ -182,11 +182,11 @@ int run_case(const RunArgs& a, const Vehicle& v, const fs::path& dir, const Case
   if (r.summary.status == "solver_failure") {
     std::cerr << "balsim: solver failure: " << r.summary.message << "\n";
     const auto names = sys.layout().names();
-    std::cerr << "balsim: last good state at t = " << r.integration.t_final << " s:";
+    std::cerr << fmt::format("balsim: last good state at t = {:.17g} s:", r.integration.t_final);
     for (std::size_t i = 0; i < names.size() && i < r.y_final.size(); ++i)
       std::cerr << fmt::format(" {}={:.9g}", names[i], r.y_final[i]);
     std::cerr << "\n"
-              << "balsim: the trajectory up to t = " << r.integration.t_final << " s was written to " << dir.string()
+              << fmt::format("balsim: the trajectory up to t = {:.17g} s was written to ", r.integration.t_final) << dir.string()
               << "\n";
     return 3;
   }

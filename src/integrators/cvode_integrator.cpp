@@ -83,7 +83,8 @@ class CvodeStepper final : public Stepper {
   long max_steps() const override { return s_.max_steps; }
   void too_much_work(double t) override {
     check(CV_TOO_MUCH_WORK, "CVode", t,
-          std::to_string(s_.max_steps) + " steps taken since the last output time (CvodeSettings::max_steps)");
+          std::to_string(s_.max_steps) + " steps taken since the last output time (CvodeSettings::max_steps); " +
+              local_error_report());
   }
   void harvest() override {
     if (ses_) ses_->harvest(*stats_, bdf());

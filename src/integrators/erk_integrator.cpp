@@ -159,7 +159,8 @@ class ErkStepper final : public Stepper {
   long max_steps() const override { return s_.max_steps; }
   void too_much_work(double t) override {
     check(ARK_TOO_MUCH_WORK, "ERKStepEvolve", t,
-          std::to_string(s_.max_steps) + " steps taken since the last output time (ErkSettings::max_steps)",
+          std::to_string(s_.max_steps) + " steps taken since the last output time (ErkSettings::max_steps); " +
+              local_error_report(),
           FlagFamily::Arkode);
   }
   /// ERKStep's counters are cumulative over resets: read once, at the end.

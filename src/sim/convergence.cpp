@@ -2,6 +2,9 @@
 // and how the reference's own error bounds what may be reported).
 #include "balsim/sim/convergence.hpp"
 
+#include "balsim/integrators/erk_integrator.hpp"
+#include "balsim/integrators/integrator.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -155,13 +158,25 @@ RunOptions cvode_options(const ConvergenceSettings& s, double rtol, double sampl
   return o;
 }
 
+RunOptions erk_options(const ConvergenceSettings& s, double rtol, double sample_dt) {
+  RunOptions o;
+  o.integrator = IntegratorKind::Erk;
+  o.erk.table = s.erk_table;
+  o.erk.rtol = rtol;
+  o.erk.atol = s.atol_per_rtol * rtol;
+  o.sample_dt = sample_dt;
+  return o;
+}
+
+/// A study row for an adaptive run (CVODE or ERK) with o's tolerances.
 StudyRun cvode_run(const std::string& method, const std::string& role, const RunOptions& o) {
   StudyRun r;
   r.method = method;
   r.role = role;
-  r.kind = IntegratorKind::Cvode;
-  r.rtol = o.cvode.rtol;
-  r.atol = o.cvode.atol;
+  r.kind = o.integrator;
+  const bool erk = o.integrator == IntegratorKind::Erk;
+  r.rtol = erk ? o.erk.rtol : o.cvode.rtol;
+  r.atol = erk ? o.erk.atol : o.cvode.atol;
   return r;
 }
 
@@ -254,13 +269,22 @@ void validate(const ConvergenceSettings& s) {
                      fmt::format("{} must be in [1e-14, 1e-6]: its error is estimated by a check run at least 10x "
                                  "tighter, and CVODE tolerances below {:g} are not used (unit round-off)",
                                  s.reference_rtol, kMinCheckRtol));
-  for (double r : s.rtols)
-    if (r < s.reference_rtol * (1 - 1e-9))
-      throw InputError("--rtol", fmt::format("tolerance {} is tighter than the reference's {}", r, s.reference_rtol));
+  for (const auto* list : {&s.rtols, &s.erk_rtols})
+    for (double r : *list) {
+      if (!(r > 0.0) || !(r < 1.0)) throw InputError("--rtol", fmt::format("tolerance {} is not in (0, 1)", r));
+      if (r < s.reference_rtol * (1 - 1e-9))
+        throw InputError("--rtol", fmt::format("tolerance {} is tighter than the reference's {}", r, s.reference_rtol));
+    }
+  if (!s.erk_rtols.empty()) {
+    ErkSettings e;
+    e.table = s.erk_table;
+    validate_erk_settings(e);
+  }
   if (!(s.sample_dt_s >= 0.0) || !std::isfinite(s.sample_dt_s)) throw InputError("--sample-dt", "must be finite and > 0");
-  if (s.dt_burn_s.empty() && s.rtols.empty()) throw InputError("--dt/--rtol", "nothing to run");
+  if (s.dt_burn_s.empty() && s.rtols.empty() && s.erk_rtols.empty()) throw InputError("--dt/--rtol", "nothing to run");
   for (const auto& m : s.fixed_step_methods)
-    if (m.kind == IntegratorKind::Cvode) throw InputError("methods", "cvode is not a fixed-step method");
+    if (integrator_info(m.kind).adaptive)
+      throw InputError("methods", std::string(integrator_info(m.kind).name) + " is not a fixed-step method");
 }
 
 ConvergenceStudy run_convergence_study(const SixDof& sys, const ConvergenceSettings& s_in) {
@@ -409,13 +433,24 @@ ConvergenceStudy run_convergence_study(const SixDof& sys, const ConvergenceSetti
     orders(seq);
     all.push_back(std::move(seq));
   }
+  if (!s.erk_rtols.empty()) {
+    std::vector<Flown> seq;
+    for (double rtol : s.erk_rtols) {
+      const RunOptions o = erk_options(s, rtol, st.sample_dt_s);
+      note(fmt::format("erk ({}) rtol {:g} atol {:g}", s.erk_table, rtol, o.erk.atol));
+      seq.push_back(fly(sys, o, st.sample_dt_s, cvode_run("erk", "run", o)));
+      compare(seq.back());
+    }
+    orders(seq);
+    all.push_back(std::move(seq));
+  }
 
   // Estimator checks: the estimates `run --error-estimate` would give, against the true error.
   for (const auto& seq : all)
     for (std::size_t i = 0; i < seq.size(); ++i) {
       const Flown& a = seq[i];
       if (!a.run.ok() || a.run.kind == IntegratorKind::Legacy) continue;
-      const bool cv = a.run.kind == IntegratorKind::Cvode;
+      const bool cv = a.run.adaptive();
       const double target = cv ? a.run.rtol / 100.0 : a.run.dt_burn_s / 2.0;
       const double factor = cv ? 1.0 : richardson_factor(a.run.align);
       for (std::size_t j = 0; j < seq.size(); ++j) {
@@ -427,7 +462,7 @@ ConvergenceStudy run_convergence_study(const SixDof& sys, const ConvergenceSetti
           const StudyError& e = a.run.error[q];
           if (!e.available() || e.error <= kOrderFloorFactor * e.floor) continue;
           EstimatorCheck c;
-          c.method = cv ? "cvode" : a.run.method;
+          c.method = a.run.method;
           c.step_or_tol = a.run.step_or_tol();
           c.quantity = study_quantities()[q].key;
           c.estimate = estimate_from_difference(d[q], a.run.value[q], factor);  // as run --error-estimate
@@ -448,7 +483,7 @@ namespace {
 
 void csv_row(std::string& out, const StudyRun& r) {
   out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}", r.method, r.role, integrator_name(r.kind),
-                     r.kind == IntegratorKind::Cvode ? "" : (r.align ? "1" : "0"), fmt_num(r.dt_burn_s),
+                     r.adaptive() ? "" : (r.align ? "1" : "0"), fmt_num(r.dt_burn_s),
                      fmt_num(r.dt_coast_s), fmt_num(r.rtol), fmt_num(r.atol), r.status, r.steps, r.rhs_evals,
                      r.root_evals, fmt_num(r.wall_time_s), fmt_num(r.cpu_time_s), r.common_samples);
   for (std::size_t q = 0; q < kNumStudyQuantities; ++q) {
@@ -486,7 +521,7 @@ nlohmann::json run_json(const StudyRun& r) {
             {"cpu_time_s", r.cpu_time_s},
             {"common_samples", r.common_samples},
             {"quantities", q}};
-  if (r.kind == IntegratorKind::Cvode) {
+  if (r.adaptive()) {
     j["rtol"] = r.rtol;
     j["atol"] = r.atol;
   } else {
@@ -631,7 +666,7 @@ std::string convergence_table(const ConvergenceStudy& st) {
   for (const auto& r : st.runs) {
     if (!last.empty() && r.method != last) t += "\n";
     last = r.method;
-    const bool cv = r.kind == IntegratorKind::Cvode;
+    const bool cv = r.adaptive();
     t += fmt::format("{:<14} {:>10.3g} {:>9} {:>9} {:>10} {:>8.1f}", r.method, cv ? r.rtol : r.dt_burn_s,
                      cv ? std::string("") : fmt::format("{:.3g}", r.dt_coast_s), r.steps, r.rhs_evals,
                      r.cpu_time_s * 1e3);
@@ -646,7 +681,7 @@ std::string convergence_table(const ConvergenceStudy& st) {
     const RatioStats r = ratio_stats(st.estimator_checks, m);
     t += fmt::format("error estimate check ({}): estimate/true error min {:.2f} median {:.2f} max {:.2f} over {} "
                      "values, {} below half the true error\n",
-                     m == "cvode" ? "cvode, rerun at rtol/100" : m + ", Richardson at dt/2", r.min, r.median, r.max,
+                     m == "cvode" || m == "erk" ? m + ", rerun at rtol/100" : m + ", Richardson at dt/2", r.min, r.median, r.max,
                      r.n, r.under);
   }
   for (const auto& n : st.notes) t += "note: " + n + "\n";

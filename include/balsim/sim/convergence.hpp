@@ -107,6 +107,9 @@ struct ConvergenceSettings {
     return std::max(reference_rtol / reference_check_factor, kMinCheckRtol);
   }
   CvodeSettings::Method cvode_method = CvodeSettings::Method::Adams;
+  /// ARKODE ERK sweep (method "erk", atol = atol_per_rtol·rtol; empty → none) and its table.
+  std::vector<double> erk_rtols;
+  std::string erk_table = ErkSettings{}.table;
   double sample_dt_s = 0.0;               ///< common grid; ≤ 0 → the vehicle file's
   std::vector<StudyMethod> fixed_step_methods = default_fixed_step_methods();
   std::function<void(const std::string&)> progress;  ///< progress/notes (may be empty)
@@ -127,7 +130,7 @@ struct StudyError {
 };
 
 struct StudyRun {
-  std::string method;  ///< "rk4", "rk4-unaligned", "legacy", "cvode", "reference", "reference-check"
+  std::string method;  ///< "rk4", "rk4-unaligned", "legacy", "cvode", "erk", "reference", "reference-check"
   std::string role;    ///< "run", "reference", "reference_check"
   IntegratorKind kind = IntegratorKind::Cvode;
   bool align = false;
@@ -146,7 +149,8 @@ struct StudyRun {
   /// Observed order vs the previous run of the same method: log(e_prev/e)/log(x_prev/x), x the
   /// burn step (fixed-step) or rtol (CVODE: the slope of error vs tolerance).
   std::array<std::optional<double>, kNumStudyQuantities> order{};
-  double step_or_tol() const noexcept { return kind == IntegratorKind::Cvode ? rtol : dt_burn_s; }
+  bool adaptive() const noexcept { return kind == IntegratorKind::Cvode || kind == IntegratorKind::Erk; }
+  double step_or_tol() const noexcept { return adaptive() ? rtol : dt_burn_s; }
   bool ok() const noexcept { return status == "ok" || status == "time_limit"; }
 };
 
