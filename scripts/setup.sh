@@ -10,7 +10,8 @@ PKGS=(build-essential cmake pkg-config
       libcli11-dev nlohmann-json3-dev libfmt-dev libbenchmark-dev
       python3-matplotlib python3-numpy
       librandom123-dev libopenmpi-dev openmpi-bin
-      python3-dev pybind11-dev python3-pytest)
+      python3-dev pybind11-dev python3-pytest
+      clang libclang-rt-14-dev)   # sanitizer + libFuzzer build (scripts/sanitize-and-fuzz.sh)
 
 missing=()
 for p in "${PKGS[@]}"; do

@@ -33,9 +33,7 @@ struct LoadedStudy {
 /// Reads and checks everything (InputError → exit 2 before anything is written).
 LoadedStudy load_study(const StudyInput& in);
 
-/// Runs `python script args...`; "" on success, else the reason.
-std::string run_python(const std::string& python, const std::string& script, const std::vector<std::string>& args);
-/// The plot script (default <source>/scripts/plot_footprint.py).
+/// The plot script (default script_path("plot_footprint.py")).
 std::string footprint_script(const StudyInput& in);
 
 }  // namespace balsim::cli
