@@ -9,7 +9,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
-find_package(SUNDIALS REQUIRED COMPONENTS cvode nvecserial)
+find_package(SUNDIALS REQUIRED COMPONENTS cvode arkode nvecserial)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(Boost REQUIRED COMPONENTS unit_test_framework)
@@ -47,7 +47,7 @@ add_library(balsim::balsim ALIAS balsim_core)
 target_include_directories(balsim_core PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include>
                                               $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(balsim_core PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json fmt::fmt
-                      PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial)
+                      PRIVATE SUNDIALS::cvode SUNDIALS::arkode SUNDIALS::nvecserial)
 # Position-independent so that the Python module (python/) can link it; installed as balsim::balsim.
 set_target_properties(balsim_core PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME balsim OUTPUT_NAME balsim)
 

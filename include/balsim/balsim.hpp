@@ -82,10 +82,11 @@ class VehicleSpec {
 
 /// The options of `balsim run` (same names, same defaults; empty/unset = the vehicle file's).
 struct FlyOptions {
-  std::string integrator = "cvode";  ///< cvode | rk4 | legacy
+  std::string integrator = "cvode";  ///< cvode | erk | rk4 | legacy (integrators/integrator.hpp)
   std::string method = "adams";      ///< CVODE: adams | bdf
-  std::optional<double> rtol, atol;  ///< CVODE tolerances (defaults 1e-10, 1e-8; SI, every component)
-  std::optional<long> max_steps;     ///< CVODE: most steps between two output times
+  std::string erk_table;             ///< erk: the embedded table ("" → ErkSettings' default)
+  std::optional<double> rtol, atol;  ///< cvode/erk tolerances (defaults 1e-10, 1e-8; SI, every component)
+  std::optional<long> max_steps;     ///< cvode/erk: most steps between two output times
   std::optional<double> dt_burn, dt_coast;  ///< rk4/legacy steps [s] (DEL2, DEL1)
   bool align = true;                 ///< rk4: steps end on known-time discontinuities
   std::optional<double> sample_dt, t_stop;  ///< output interval, time limit [s]

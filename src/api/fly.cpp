@@ -5,6 +5,9 @@
 #include "balsim/balsim.hpp"
 
 #include <tuple>
+
+#include "balsim/integrators/erk_integrator.hpp"
+#include "balsim/integrators/integrator.hpp"
 #include "balsim/io/output.hpp"
 #include "balsim/legacy/listing1983.hpp"
 #include "balsim/io/run_limits.hpp"
@@ -48,8 +51,8 @@ void apply_fly_options(const FlyOptions& o, Vehicle& v) {
 }
 
 RunOptions run_options(const FlyOptions& o, const Vehicle& v) {
-  if (o.integrator != "cvode" && o.integrator != "rk4" && o.integrator != "legacy")
-    throw InputError("integrator", "got '" + o.integrator + "'; expected cvode, rk4 or legacy");
+  const auto kind = integrator_from_name(o.integrator);
+  if (!kind) throw InputError("integrator", "got '" + o.integrator + "'; expected " + integrator_names());
   if (o.method != "adams" && o.method != "bdf")
     throw InputError("method", "got '" + o.method + "'; expected adams or bdf");
   // The CLI's bounds (balsim/io/run_limits.hpp).
@@ -58,15 +61,18 @@ RunOptions run_options(const FlyOptions& o, const Vehicle& v) {
       throw InputError(name, "got " + message_number(*x) + "; expected a number > 0 and <= " + message_number(hi));
   if (o.max_steps && *o.max_steps <= 0) throw InputError("max_steps", "must be > 0");
   RunOptions opt;
-  opt.integrator = o.integrator == "rk4"      ? IntegratorKind::Rk4
-                   : o.integrator == "legacy" ? IntegratorKind::Legacy
-                                              : IntegratorKind::Cvode;
+  opt.integrator = *kind;
   opt.legacy.dt_burn = v.sim.dt_burn_s;  // legacy: DEL2, DEL1, DELPT of the vehicle (after overrides)
   opt.legacy.dt_coast = v.sim.dt_coast_s;
   opt.legacy.output_dt = v.sim.sample_dt_s;
   if (o.rtol) opt.cvode.rtol = *o.rtol;
   if (o.atol) opt.cvode.atol = *o.atol;
   if (o.max_steps) opt.cvode.max_steps = *o.max_steps;
+  if (o.rtol) opt.erk.rtol = *o.rtol;
+  if (o.atol) opt.erk.atol = *o.atol;
+  if (o.max_steps) opt.erk.max_steps = *o.max_steps;
+  if (!o.erk_table.empty()) opt.erk.table = o.erk_table;
+  if (opt.integrator == IntegratorKind::Erk) validate_erk_settings(opt.erk);
   opt.cvode.method = o.method == "bdf" ? CvodeSettings::Method::Bdf : CvodeSettings::Method::Adams;
   opt.rk4.dt_burn = v.sim.dt_burn_s;
   opt.rk4.dt_coast = v.sim.dt_coast_s;
@@ -90,6 +96,10 @@ nlohmann::json run_summary_json(const SixDof& sys, const FlyOptions& o, const Ru
     settings["method"] = o.method;
     settings["rtol"] = opt.cvode.rtol;
     settings["atol"] = opt.cvode.atol;
+  } else if (opt.integrator == IntegratorKind::Erk) {
+    settings["table"] = opt.erk.table;
+    settings["rtol"] = opt.erk.rtol;
+    settings["atol"] = opt.erk.atol;
   } else {
     settings["dt_burn_s"] = opt.rk4.dt_burn;
     settings["dt_coast_s"] = opt.rk4.dt_coast;

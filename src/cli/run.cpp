@@ -8,6 +8,8 @@
 #include "balsim/balsim.hpp"
 #include "balsim/cli/commands.hpp"
 #include "balsim/error.hpp"
+#include "balsim/integrators/erk_integrator.hpp"
+#include "balsim/integrators/integrator.hpp"
 #include "balsim/io/output.hpp"
 #include "balsim/io/output_set.hpp"
 #include "balsim/io/run_limits.hpp"
@@ -24,6 +26,7 @@ struct RunArgs {
   std::string vehicle;
   std::string integrator = "cvode";
   std::string method = "adams";
+  std::string erk_table;  // --erk-table; "": ErkSettings' default
   std::optional<double> rtol, atol, dt_burn, dt_coast, sample_dt, t_stop;
   std::optional<long> max_steps;
   bool no_align = false;
@@ -44,18 +47,21 @@ namespace {
 void add_run_options(CLI::App& cmd, RunArgs& a) {
   cmd.add_option("vehicle", a.vehicle, "Vehicle file (.yaml) or 1983 BALSIM deck (.dat)")->required();
   cmd.add_option("--integrator", a.integrator,
-                 "cvode (default: error-controlled reference) | rk4 (fixed step) |\n"
-                 "legacy (the 1983 main loop at DEL1/DEL2, docs/legacy.md)")
-      ->check(CLI::IsMember({"cvode", "rk4", "legacy"}));
+                 "cvode (default: error-controlled reference) | erk (ARKODE explicit Runge-Kutta, error-controlled) |\n"
+                 "rk4 (fixed step) | legacy (the 1983 main loop at DEL1/DEL2, docs/legacy.md); docs/integrators.md")
+      ->check(CLI::IsMember({"cvode", "erk", "rk4", "legacy"}));
+  cmd.add_option("--erk-table", a.erk_table,
+                 "erk: the embedded Runge-Kutta table (default " + ErkSettings{}.table + "; docs/integrators.md)")
+      ->check(CLI::IsMember(erk_table_names()));
   cmd.add_option("--method", a.method, "CVODE method: adams (fixed-point, default) | bdf (dense linear solver)")
       ->check(CLI::IsMember({"adams", "bdf"}));
   // Upper bounds: balsim/io/run_limits.hpp (beyond them CVODE's first step leaves every model).
-  cmd.add_option("--rtol", a.rtol, "CVODE relative tolerance (default 1e-10, at most 0.1)")
+  cmd.add_option("--rtol", a.rtol, "cvode/erk relative tolerance (default 1e-10, at most 0.1)")
       ->check(CLI::PositiveNumber & CLI::Range(0.0, kMaxRtol));
-  cmd.add_option("--atol", a.atol, "CVODE absolute tolerance, SI units, every component (default 1e-8, at most 1)")
+  cmd.add_option("--atol", a.atol, "cvode/erk absolute tolerance, SI units, every component (default 1e-8, at most 1)")
       ->check(CLI::PositiveNumber & CLI::Range(0.0, kMaxAtol));
   cmd.add_option("--max-steps", a.max_steps,
-                 "CVODE: most steps between two output times (default 2000000, at most 1000000000)")
+                 "cvode/erk: most steps between two output times (default 2000000, at most 1000000000)")
       ->check(CLI::Range(1L, kMaxCvodeSteps));
   cmd.add_option("--dt-burn", a.dt_burn, "rk4 step while any motor burns [s] (DEL2; default from the vehicle file)")
       ->check(CLI::PositiveNumber);
@@ -84,7 +90,7 @@ void add_run_options(CLI::App& cmd, RunArgs& a) {
                                      "(default: a deck's NCOUT >= 10 metric, else imperial; YAML: metric)")
       ->check(CLI::IsMember({"metric", "imperial"}));
   cmd.add_flag("--error-estimate", a.error_estimate,
-               "rerun more accurately (cvode: rtol/100, atol/100; rk4: dt/2, Richardson) and report every summary\n"
+               "rerun more accurately (cvode, erk: rtol/100, atol/100; rk4: dt/2, Richardson) and report every summary\n"
                "quantity with its estimated integration error (summary.json: {\"value\", \"error_estimate\"})");
   cmd.add_flag("--plots", a.plots,
                "also draw DIR/trajectory.png and DIR/flight.png (as `balsim plot DIR`; needs python3-matplotlib,\n"
@@ -102,6 +108,7 @@ FlyOptions fly_options(const RunArgs& a) {
   FlyOptions o;
   o.integrator = a.integrator;
   o.method = a.method;
+  o.erk_table = a.erk_table;
   o.rtol = a.rtol;
   o.atol = a.atol;
   o.max_steps = a.max_steps;
@@ -179,11 +186,11 @@ int run_case(const RunArgs& a, const Vehicle& v, OutputSet& files, const fs::pat
   if (r.summary.status == "solver_failure") {
     std::cerr << "balsim: solver failure: " << r.summary.message << "\n";
     const auto names = sys.layout().names();
-    std::cerr << "balsim: last good state at t = " << r.integration.t_final << " s:";
+    std::cerr << fmt::format("balsim: last good state at t = {:.17g} s:", r.integration.t_final);
     for (std::size_t i = 0; i < names.size() && i < r.y_final.size(); ++i)
       std::cerr << fmt::format(" {}={:.9g}", names[i], r.y_final[i]);
     std::cerr << "\n"
-              << "balsim: the trajectory up to t = " << r.integration.t_final << " s was written to " << dir.string()
+              << fmt::format("balsim: the trajectory up to t = {:.17g} s was written to ", r.integration.t_final) << dir.string()
               << "\n";
     return 3;
   }
@@ -202,7 +209,7 @@ int run_case(const RunArgs& a, const Vehicle& v, OutputSet& files, const fs::pat
 /// goes to DIR/cases.csv (and, for several cases, to the terminal).
 int cmd_run(const RunArgs& a) {
   if (a.error_estimate && a.integrator == "legacy")  // checked before anything flies or is written
-    throw InputError("--error-estimate", "not available for the legacy integrator (use cvode or rk4)");
+    throw InputError("--error-estimate", "not available for the legacy integrator (use cvode, erk or rk4)");
   CaseSet set = load_cases(a.vehicle);
   const OptionKeys options = option_keys(a);
   for (RunCase& c : set.cases) {
