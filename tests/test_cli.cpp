@@ -120,10 +120,12 @@ BOOST_AUTO_TEST_CASE(fixed_step_failure_exits_3_and_keeps_rows_and_statistics) {
                        (d / "log").string());
     BOOST_TEST(rc == 3, integ);
     const auto j = nlohmann::json::parse(slurp(d / "out" / "summary.json"));
-    BOOST_TEST(j["status"] == "solver_failure", integ);
+    // A step that leaves a model's range is status "model_range" (docs/models/flight-limits.md);
+    // rk4's unstable step overshoots the atmosphere's floor to −5e12 m, where gravity ends it.
+    BOOST_TEST(j["status"] == "model_range", integ);
     const std::string reason = j["failure"]["reason"].get<std::string>();
     BOOST_TEST(reason.find(integ + ": the step from t = ") == 0u, reason);
-    BOOST_TEST(reason.find("US1976 atmosphere") != std::string::npos, reason);
+    BOOST_TEST(reason.find("left a model's range: ") != std::string::npos, reason);
     BOOST_TEST(j["solver_statistics"]["steps"].get<long>() > 5, integ);  // the counts are kept
     BOOST_TEST(j["solver_statistics"]["rhs_evals"].get<long>() >= 4 * j["solver_statistics"]["steps"].get<long>());
     // The last row is the "end" row at the failure's last good time, which the summary reports.

@@ -166,6 +166,14 @@ BOOST_AUTO_TEST_CASE(cvode_estimate_bounds_the_true_error) {
   std::sort(ratios.begin(), ratios.end());
   BOOST_TEST(ratios[ratios.size() / 2] < 10.0);
   BOOST_TEST(ratios[ratios.size() / 2] > 0.5);
+  // The README's claim, asserted: on this flight every CVODE estimate (above round-off) is
+  // 0.9–1.0 × the true error (measured 0.947–0.986, the README's figure). The estimate is
+  // |y(tol) − y(tol/100)|: the true error minus the check run's own (same sign here), so it lies
+  // in [0.9, 1] when the check run's error is ≤ 10 % of the primary's. The bounds fail an
+  // estimator 10 % off in either direction, let alone one 5 × too pessimistic.
+  BOOST_TEST_MESSAGE("cvode estimate/true error: " << ratios.front() << " … " << ratios.back());
+  BOOST_TEST(ratios.front() >= 0.9);
+  BOOST_TEST(ratios.back() <= 1.0);
 }
 
 BOOST_AUTO_TEST_CASE(rk4_richardson_estimate_bounds_the_true_error) {

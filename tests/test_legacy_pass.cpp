@@ -64,7 +64,9 @@ BOOST_AUTO_TEST_CASE(alpha_is_atan_and_zero_on_the_first_pass) {
   sys.evaluate(0.0, y, Branch{}, first, yd, LegacyPass{&b, true, false});
   sys.evaluate(0.0, y, Branch{}, std_fp);
   BOOST_TEST(lg.aero.alpha == std::atan(10.0 / -100.0));    // 912: ATAN(WRL/URL)
-  BOOST_TEST(std_fp.aero.alpha == std::atan2(10.0, -100.0)); // balsim: the right quadrant
+  // balsim: the angle between the flow and the axis line, atan2(w, |u|) — continuous through
+  // ±180° (docs/models/flight-limits.md); the listing's ATAN has the opposite sign for u < 0.
+  BOOST_TEST(std_fp.aero.alpha == std::atan2(10.0, 100.0));
   BOOST_TEST(first.aero.alpha == 0.0);                       // 913: IPASS = 0
   BOOST_TEST(first.aero.beta == 0.0);
 }

@@ -25,6 +25,8 @@ inline std::string message_number(double v, int digits = 9) {
   return b;
 }
 
+inline constexpr const char* kLeftModelRange = " s left a model's range: ";
+
 /// The reason of a fixed-step run (RK4, the legacy loop) that ends because a step left a
 /// model's range (OutOfModelRange): a fixed step cannot be retried smaller.
 /// "METHOD: the step from t = T s left a model's range: WHY".
@@ -32,8 +34,13 @@ inline std::string step_left_model_range(const std::string& method, double t_ste
   char t[32];
   std::snprintf(t, sizeof t, "%.9g", t_step_s);
   std::string s = method;
-  s.append(": the step from t = ").append(t).append(" s left a model's range: ").append(why);
+  s.append(": the step from t = ").append(t).append(kLeftModelRange).append(why);
   return s;
+}
+
+/// Is `message` one of step_left_model_range's?
+inline bool is_left_model_range(const std::string& message) {
+  return message.find(kLeftModelRange) != std::string::npos;
 }
 
 /// Bad input. `what()` is the full message "file:line:col: key: problem (expected …)".

@@ -154,7 +154,7 @@ int run_case(const RunArgs& a, const Vehicle& v, const fs::path& dir, const Case
     est = estimate_run_errors(sys, opt, r);
     apply_error_estimates(j, *est);
   }
-  if (r.summary.status == "solver_failure") {
+  if (r.summary.failed()) {
     nlohmann::json state;
     const auto names = sys.layout().names();
     for (std::size_t i = 0; i < names.size() && i < r.y_final.size(); ++i) state[names[i]] = r.y_final[i];
@@ -167,8 +167,9 @@ int run_case(const RunArgs& a, const Vehicle& v, const fs::path& dir, const Case
   if (out.tables > 0) write_file_atomic(dir / "tables.txt", tables_text(sys, r, out.tables, out.units, out.case_name));
   summary_out = r.summary;
 
-  if (r.summary.status == "solver_failure") {
-    std::cerr << "balsim: solver failure: " << r.summary.message << "\n";
+  if (r.summary.failed()) {
+    std::cerr << "balsim: " << (r.summary.status == "model_range" ? "out of model range: " : "solver failure: ")
+              << r.summary.message << "\n";
     const auto names = sys.layout().names();
     std::cerr << "balsim: last good state at t = " << r.integration.t_final << " s:";
     for (std::size_t i = 0; i < names.size() && i < r.y_final.size(); ++i)

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "balsim/error.hpp"
 
@@ -41,6 +44,45 @@ SixDof::SixDof(const Vehicle& v)
   if (vehicle_.sim.formulation == Formulation::Axisymmetric && !mass_->is_axisymmetric(1e-9))
     throw InputError("simulation.formulation",
                      "'axisymmetric' (NOROL = 0) needs axisymmetric mass and inertia (A1.4.4); use 'general'");
+  check_launch_state();
+}
+
+void SixDof::check_launch_state() const {
+  // The launch must lie inside every model's range (an input error, not a flight failure).
+  const LaunchSpec& L = vehicle_.launch;
+  const double lo = atmosphere_.min_altitude_m(), hi = atmosphere_.flight_ceiling_m();
+  if (!(L.altitude_m >= lo && L.altitude_m < hi))
+    throw InputError("launch.altitude_m",
+                     "got " + message_number(L.altitude_m) + " m; expected a launch altitude inside the " +
+                         (vehicle_.atmosphere.model == AtmosphereModel::US1976 ? "US1976" : "Legacy1962") +
+                         " atmosphere's flight range [" + message_number(lo) + ", " + message_number(hi) + ") m");
+  // Absurd but finite speeds or rates (e.g. 1e308) overflow the forces: the launch state must
+  // give a finite derivative. Name the largest launch speed or rate as the likely cause.
+  const std::vector<double> y = initial_state();
+  std::vector<double> yd(y.size());
+  FlightPoint fp;
+  Branch b;
+  b.mode = static_cast<int>(LaunchMode::Free);  // unconstrained: the rail must not hide an overflow
+  try {
+    evaluate_impl(0.0, y, b, fp, yd, nullptr, /*rhs_only=*/true);
+  } catch (const OutOfModelRange& e) {
+    throw InputError("launch", std::string("the launch state is outside a model's range: ") + e.what());
+  }
+  bool finite = std::isfinite(fp.aero.qbar) && std::isfinite(fp.aero.mach);
+  for (double d : yd) finite = finite && std::isfinite(d);
+  if (finite) return;
+  const std::array<std::pair<const char*, double>, 6> keys{{{"launch.u_mps", L.u0_mps}, {"launch.v_mps", L.v0_mps},
+                                                            {"launch.w_mps", L.w0_mps}, {"launch.p_dps", L.p0_radps},
+                                                            {"launch.q_dps", L.q0_radps}, {"launch.r_dps", L.r0_radps}}};
+  std::size_t k = 0;
+  for (std::size_t i = 1; i < keys.size(); ++i)
+    if (std::abs(keys[i].second) > std::abs(keys[k].second)) k = i;
+  throw InputError(keys[k].first, "the launch state (u, v, w = " + message_number(L.u0_mps) + ", " +
+                                      message_number(L.v0_mps) + ", " + message_number(L.w0_mps) +
+                                      " m/s; p, q, r = " + message_number(L.p0_radps) + ", " +
+                                      message_number(L.q0_radps) + ", " + message_number(L.r0_radps) +
+                                      " rad/s) gives non-finite forces or derivatives at t = 0; expected "
+                                      "speeds and rates a flight can start from");
 }
 
 std::vector<double> SixDof::initial_state() const {
@@ -175,7 +217,10 @@ void SixDof::evaluate_impl(double t, ConstVec y, const Branch& branch, FlightPoi
   fp.rail_s_m = rail_distance(vehicle_.launch, fp.r_I);
 
   // --- environment (2.8), (2.9) ---
-  fp.atm = atmosphere_.at(fp.altitude_m);
+  // Outside the flight range the atmosphere is held at its limit for trial stages only: the
+  // terminal event "model_range" ends the flight there (docs/models/flight-limits.md). The 1983
+  // loop keeps the model's own OutOfModelRange.
+  fp.atm = atmosphere_.at(legacy == nullptr ? atmosphere_.clamp_to_flight_range(fp.altitude_m) : fp.altitude_m);
   fp.gravity_mps2 = gravity_.at(fp.altitude_m);
   fp.wind_I = wind_.at_I(fp.altitude_m);
   fp.airspeed_B = airspeed_B(fp.L_BI, fp.v_B, fp.wind_I);                    // (2.8,1), (2.4,4)

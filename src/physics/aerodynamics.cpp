@@ -32,7 +32,7 @@ void Aerodynamics::evaluate(const AeroInput& in, AeroOutput& out) const noexcept
       case AngleRule::Zero: return 0.0;                        // statement 913
       case AngleRule::Atan2: break;
     }
-    return std::atan2(a, b);
+    return std::atan2(a, std::abs(b));  // |u|: continuous through ±180° (see header)
   };
   out.alpha = angle(w, u);                                                   // (2.4,6a)
   out.beta = angle(v, Vxz);                                                  // (2.4,6b)

@@ -215,6 +215,13 @@ double Atmosphere::max_altitude_m() const {
   return kLegacyZeroT_m;
 }
 
+double Atmosphere::flight_ceiling_m() const {
+  if (model_ == AtmosphereModel::US1976) return us1976::kMaxAltitude_m;
+  // (2.9,1) with T = 1 K: h·R = (T0 − 1)/L, solved for h as for kLegacyZeroT_m.
+  constexpr double hR = (legacy1962::kT0_K - 1.0) / legacy1962::kLapse_Kpm;
+  return hR * legacy1962::kRE_m / (legacy1962::kRE_m - hR);
+}
+
 double Atmosphere::min_altitude_m() const {
   return model_ == AtmosphereModel::US1976 ? us1976::kMinAltitude_m
                                            : legacy1962::kMinAltitude_m;

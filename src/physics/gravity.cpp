@@ -22,7 +22,7 @@ Gravity::Gravity(const GravitySpec& spec)
 
 double Gravity::at(double h) const {
   if (!std::isfinite(h) || !(h > -re_))
-    throw std::domain_error("gravity: altitude " + message_number(h) +
+    throw OutOfModelRange("gravity: altitude " + message_number(h) +
                             " m is not finite or not above the Earth's centre (h > -" +
                             message_number(re_) + " m)");
   if (model_ == GravityModel::Constant) return g0_;

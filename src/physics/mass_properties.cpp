@@ -97,7 +97,7 @@ void MassModel::evaluate(std::span<const double> propellant_per_stage_kg,
       J_dot -= F * stages_[i].j;
     }
   }
-  if (!(m > 0.0)) throw std::domain_error("MassModel::evaluate: total mass is not positive");
+  if (!(m > 0.0)) throw OutOfModelRange("mass properties: total mass " + message_number(m) + " kg is not positive");
 
   const Eigen::Vector3d c = S / m;                    // (2.5,3)
   const Eigen::Matrix3d Id = Eigen::Matrix3d::Identity();

@@ -58,7 +58,7 @@ Wind::Wind(const WindSpec& spec)
 
 Eigen::Vector3d Wind::at_I(double h) const {
   if (!std::isfinite(h))
-    throw std::domain_error("wind: altitude " + message_number(h) + " m is not a finite number");
+    throw OutOfModelRange("wind: altitude " + message_number(h) + " m is not a finite number");
   if (calm_) return Eigen::Vector3d::Zero();
   // §2.8: linear in altitude, ends held (Extrapolation::Clamp).
   return {interpolate(alt_m_, w1_, h), interpolate(alt_m_, w2_, h),
@@ -67,7 +67,7 @@ Eigen::Vector3d Wind::at_I(double h) const {
 
 Eigen::Vector3d Wind::slope_I(double h) const {
   if (!std::isfinite(h))
-    throw std::domain_error("wind: altitude " + message_number(h) + " m is not a finite number");
+    throw OutOfModelRange("wind: altitude " + message_number(h) + " m is not a finite number");
   if (calm_ || alt_m_.size() < 2 || h < alt_m_.front() || h >= alt_m_.back()) return Eigen::Vector3d::Zero();
   return {interpolate_slope(alt_m_, w1_, h), interpolate_slope(alt_m_, w2_, h),
           interpolate_slope(alt_m_, w3_, h)};

@@ -31,7 +31,7 @@ MaxRates max_rates(const SixDof& sys, const FlightPoint& fp) {
   const Vec3 air_I = fp.v_I - fp.wind_I;
   const double V = air_I.norm();
   if (V == 0.0) return r;
-  const AtmosphereGradient grad = sys.atmosphere().gradient(fp.altitude_m);
+  const AtmosphereGradient grad = sys.atmosphere().gradient(sys.atmosphere().clamp_to_flight_range(fp.altitude_m));
   const Vec3 W_h = sys.wind().slope_I(fp.altitude_m);
   const double hdot = -fp.v_I.z();
   const double Vdot = air_I.dot(fp.accel_I - W_h * hdot) / V;
@@ -48,12 +48,20 @@ MaxRates max_rates(const SixDof& sys, const FlightPoint& fp) {
 ///   max_qbar, max_mach   the time derivative falls through zero (a local maximum; maxima at a
 ///                discontinuity, e.g. at burnout, are rows of their own and the summary takes
 ///                the largest of all);
-///   termination  the height above the launch point falls through ALTST (A1.2 item 7).
+///   termination  the height above the launch point falls through ALTST (A1.2 item 7);
+///   rail_hold    sliding on the rail, the free axial acceleration falls through zero: held again,
+///                so that u̇ = max(0, free u̇) on the rail exactly (2.7,1b);
+///   model_ceiling, model_floor   the altitude reaches the atmosphere's flight range
+///                [min_altitude_m, flight_ceiling_m] (terminal: status "model_range").
 class FlightEvents {
  public:
-  enum Index : std::size_t { kLiftoff, kRailExit, kApogee, kMaxQbar, kMaxMach, kTermination, kCount };
+  enum Index : std::size_t {
+    kLiftoff, kRailExit, kApogee, kMaxQbar, kMaxMach, kTermination, kRailHold, kCeiling, kFloor, kCount
+  };
   explicit FlightEvents(const SixDof& sys) : sys_(sys), S_(sys.layout()), launch_(sys.vehicle().launch),
-                                             alt_stop_m_(sys.vehicle().sim.alt_stop_m) {}
+                                             alt_stop_m_(sys.vehicle().sim.alt_stop_m),
+                                             ceiling_m_(sys.atmosphere().flight_ceiling_m()),
+                                             floor_m_(sys.atmosphere().min_altitude_m()) {}
   void all(double t, ConstVec y, const Branch& b, Vec g) const {
     FlightPoint fp;
     sys_.evaluate_dynamics(t, y, b, fp);
@@ -66,14 +74,21 @@ class FlightEvents {
     g[kMaxQbar] = rates.qbar_dot;
     g[kMaxMach] = rates.mach_dot;
     g[kTermination] = -r.z() - alt_stop_m_;
+    g[kRailHold] = mode == LaunchMode::Sliding ? fp.udot_free : 1.0;
+    g[kCeiling] = ceiling_m_ - fp.altitude_m;
+    g[kFloor] = fp.altitude_m - floor_m_;
   }
 
  private:
   const SixDof& sys_;
   StateLayout S_;
   LaunchSpec launch_;
-  double alt_stop_m_;
+  double alt_stop_m_, ceiling_m_, floor_m_;
 };
+
+const char* atmosphere_name(const Vehicle& v) {
+  return v.atmosphere.model == AtmosphereModel::US1976 ? "US1976" : "Legacy1962";
+}
 
 }  // namespace
 
@@ -184,7 +199,10 @@ Problem make_problem(const SixDof& sys, double sample_dt) {
       {"apogee", Direction::Rising, one(FlightEvents::kApogee), false, {}},
       {"max_qbar", Direction::Falling, one(FlightEvents::kMaxQbar), false, {}},
       {"max_mach", Direction::Falling, one(FlightEvents::kMaxMach), false, {}},
-      {"termination", Direction::Falling, one(FlightEvents::kTermination), true, {}}};
+      {"termination", Direction::Falling, one(FlightEvents::kTermination), true, {}},
+      {"rail_hold", Direction::Falling, one(FlightEvents::kRailHold), false, to_mode(LaunchMode::Held)},
+      {kModelCeilingEvent, Direction::Falling, one(FlightEvents::kCeiling), true, {}},
+      {kModelFloorEvent, Direction::Falling, one(FlightEvents::kFloor), true, {}}};
   p.g_all = [ev](double t, ConstVec y, const Branch& b, Vec out) { ev->all(t, y, b, out); };
   return p;
 }
@@ -322,12 +340,25 @@ FlightResult simulate(const SixDof& sys, const RunOptions& opt) {
   }
   if (!sum.apogee_from_event) { sum.apogee_m = max_alt; sum.apogee_time_s = max_alt_t; }
   sum.apogee_above_launch_m = sum.apogee_m - v.launch.altitude_m;
+  sum.message = res.integration.message;
   switch (res.integration.status) {
     case Status::TerminalEvent: sum.status = "ok"; break;
     case Status::Ok: sum.status = "time_limit"; break;
     case Status::SolverFailure: sum.status = "solver_failure"; break;
   }
-  sum.message = res.integration.message;
+  const std::string& why = res.integration.message;
+  const bool ceiling = why == kModelCeilingEvent, floor = why == kModelFloorEvent;
+  if (res.integration.status == Status::TerminalEvent && (ceiling || floor)) {
+    // The flight reached the end of the atmosphere's range: a distinct status (exit 3).
+    sum.status = "model_range";
+    sum.message = std::string("the flight left the ") + atmosphere_name(v) + " atmosphere's range at its " +
+                  (ceiling ? "ceiling, " : "floor, ") +
+                  message_number(ceiling ? sys.atmosphere().flight_ceiling_m() : sys.atmosphere().min_altitude_m()) +
+                  " m above sea level, at t = " + message_number(res.integration.t_final, 17) +
+                  " s; the trajectory up to there is kept (docs/models/flight-limits.md)";
+  } else if (res.integration.status == Status::SolverFailure && is_left_model_range(why)) {
+    sum.status = "model_range";  // a fixed step of the 1983 loop left a model's range
+  }
   return res;
 }
 

@@ -107,7 +107,8 @@ struct LegacyPass {
 
 class SixDof final : public OdeSystem {
  public:
-  /// Validates `v` (throws InputError) and builds the models. The vehicle is copied.
+  /// Validates `v` (throws InputError; also a launch state outside a model's range, e.g.
+  /// launch.altitude_m above the atmosphere's ceiling) and builds the models. The vehicle is copied.
   explicit SixDof(const Vehicle& v);
 
   std::size_t size() const override { return layout_.size; }
@@ -144,6 +145,9 @@ class SixDof final : public OdeSystem {
   const Wind& wind() const noexcept { return wind_; }
 
  private:
+  /// InputError unless the launch state lies inside every model's range and gives a finite
+  /// derivative: launch.altitude_m in the atmosphere's flight range, finite forces at t = 0.
+  void check_launch_state() const;
   /// rhs_only: output-only quantities (fp.euler) are skipped (rhs(), evaluate_dynamics()).
   void evaluate_impl(double t, ConstVec y, const Branch& branch, FlightPoint& fp, Vec ydot,
                      const LegacyPass* legacy, bool rhs_only = false) const;

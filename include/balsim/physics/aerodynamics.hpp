@@ -4,8 +4,16 @@
 // air density and speed of sound, the current cg in F_R and the plume factors of the
 // burning stage (TCCD, TCCL, TCCP; A1.2 items 68–70). Outputs: force and moment about the
 // cg in F_B [N, N·m].
-//   α = atan2(w, u)          (2.4,6a)  — atan2, not atan: correct for u < 0 (tumbling, tail wind)
-//   β = atan2(v, √(u²+w²))   (2.4,6b)
+//   α = atan2(w, |u|)        (2.4,6a)  — the angle between the flow and the body's axis LINE:
+//                            = the report's arctan(w/u) for u > 0 (bit for bit), and continuous
+//                            through u = 0 and ±180° (tail slide, tumbling), where atan2(w, u)
+//                            jumps by 2π and the normal force by 2π·C_Nα·q̄S. For u < 0 the
+//                            normal force −C_Nα α q̄S still opposes the crossflow w, acts at the
+//                            same x_ac (so a statically stable body flying tail first is turned
+//                            round), and the axial force X stays −C_D q̄S along −x_B (the tables
+//                            describe forward flight; drag_axis: airspeed puts it opposite V_B).
+//                            docs/models/flight-limits.md.
+//   β = atan2(v, √(u²+w²))   (2.4,6b)  (continuous: √(u²+w²) ≥ 0)
 //   X = −C_D q S                                   (2.4,1a), C_D·FXCD·TCCD
 //     (drag_axis: airspeed — balsim addition — puts this force opposite V_B instead: −C_D q S V_B/V)
 //   Y_nom = −C_Nβ β q S,  Z_nom = −C_Nα α q S       (2.4,1b–c), C_yβ = −C_Nβ, C_zα = −C_Nα (listing)
@@ -22,7 +30,7 @@
 
 namespace balsim {
 
-/// How α, β and α_fin are formed: atan2 (balsim), the listing's ATAN (statement 912: wrong
+/// How α, β and α_fin are formed: atan2(·, |u|) (balsim), the listing's ATAN (statement 912: wrong
 /// branch when the airspeed's x-component is negative; u = 0 gives ±90°, or 0 when w = 0 too),
 /// or zero (the listing's very first pass, statement 913).
 enum class AngleRule { Atan2, ListingAtan, Zero };

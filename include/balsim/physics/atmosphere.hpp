@@ -101,7 +101,7 @@ class Atmosphere {
   explicit Atmosphere(const AtmosphereSpec& spec);
 
   /// State at geometric altitude h_asl_m [m], with the deviations applied.
-  /// Throws std::domain_error outside [min_altitude_m(), max_altitude_m()] (see header).
+  /// Throws OutOfModelRange (a std::domain_error) outside [min_altitude_m(), max_altitude_m()] (see header).
   AtmosphereState at(double h_asl_m) const;
 
   /// State of the undeviated model at h_asl_m [m]. Same domain as at().
@@ -114,6 +114,18 @@ class Atmosphere {
   double max_altitude_m() const;
   /// Lower end of the valid range [m] (−5 000 m, inclusive, for both models).
   double min_altitude_m() const;
+  /// The altitudes [m] between which a flight may go: [min_altitude_m(), flight_ceiling_m()].
+  /// US1976: 86 000 m = max_altitude_m(). Legacy1962: where (2.9,1) gives T = 1 K (≈ 44 486 m;
+  /// T = 0 K, max_altitude_m(), is 156 m higher), so that a and ρ stay finite at the ceiling.
+  /// The flight's terminal state event "model_range" fires at these altitudes
+  /// (docs/models/flight-limits.md), and the rhs evaluates the atmosphere at the altitude
+  /// clamped to this range (clamp_to_flight_range), so that an integrator's trial stage
+  /// beyond it is defined: identical inside the range, and no reported state lies outside.
+  double flight_ceiling_m() const;
+  /// h clamped to [min_altitude_m(), flight_ceiling_m()]: exactly h inside; NaN stays NaN.
+  double clamp_to_flight_range(double h) const {
+    return h < min_altitude_m() ? min_altitude_m() : h > flight_ceiling_m() ? flight_ceiling_m() : h;
+  }
 
   AtmosphereModel model() const { return model_; }
   bool has_deviations() const { return !dev_alt_m_.empty(); }

@@ -9,7 +9,7 @@
 // values; the report prints g0 = 9.80667 m/s² (32.1741 ft/s²) and rE = 6.3567658e6 m,
 // which a vehicle file may set explicitly).
 //
-// Valid for h > −rE (InverseSquare); at() throws std::domain_error for h ≤ −rE or a
+// Valid for h > −rE (InverseSquare); at() throws OutOfModelRange (a std::domain_error) for h ≤ −rE or a
 // non-finite h (both models). Immutable after construction; at() is a pure function.
 #pragma once
 

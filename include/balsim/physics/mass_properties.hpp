@@ -67,7 +67,7 @@ class MassModel {
 
   /// Mass properties for the given propellant masses per stage [kg] and consumption rates
   /// per stage [kg/s] (≥ 0 while burning; d(propellant)/dt = −flow). Both spans must have
-  /// stage_count() entries (std::invalid_argument otherwise). Throws std::domain_error if
+  /// stage_count() entries (std::invalid_argument otherwise). Throws OutOfModelRange (a std::domain_error) if
   /// the total mass is not positive. No allocation.
   void evaluate(std::span<const double> propellant_per_stage_kg,
                 std::span<const double> flow_per_stage_kgps, MassProperties& out) const;

@@ -31,7 +31,7 @@ class Wind {
   explicit Wind(const WindSpec& spec);
 
   /// (W1, W2, W3) in F_I [m/s] at geometric altitude h_asl_m [m]. Throws
-  /// std::domain_error for a non-finite altitude.
+  /// OutOfModelRange (a std::domain_error) for a non-finite altitude.
   Eigen::Vector3d at_I(double h_asl_m) const;
 
   /// dW/dh in F_I [1/s]: the slope of the table segment above h_asl_m (0 below the first and

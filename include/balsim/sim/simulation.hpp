@@ -7,8 +7,11 @@
 // ("propellant_exhausted:<stage>", handler sets the stage's propellant to exactly 0) and
 // every thrust-table breakpoint (silent).
 // State events (root finding, directional): "liftoff" (Held → Sliding on the rail, free u̇
-// rises through 0), "rail_exit" (s − s_G rises through 0, (2.7,3)), "apogee" (ż_I rises through
-// 0: climbing → descending), "termination" (height above launch falls through ALTST; terminal).
+// rises through 0), "rail_hold" (Sliding → Held, free u̇ falls through 0: u̇ = max(0, free u̇),
+// (2.7,1b)), "rail_exit" (s − s_G rises through 0, (2.7,3)), "apogee" (ż_I rises through
+// 0: climbing → descending), "termination" (height above launch falls through ALTST; terminal),
+// "model_ceiling" / "model_floor" (the altitude reaches the atmosphere's flight range; terminal,
+// status "model_range"; docs/models/flight-limits.md).
 // The time limit TSTOP ends the run with status "time_limit".
 #pragma once
 
@@ -64,8 +67,15 @@ struct StageSummary {
   std::optional<double> burnout_time_s, burnout_speed_mps, burnout_altitude_m, burnout_mach;
 };
 
+/// Names of the terminal state events at the atmosphere's flight range (status "model_range").
+inline constexpr const char* kModelCeilingEvent = "model_ceiling";
+inline constexpr const char* kModelFloorEvent = "model_floor";
+
 struct FlightSummary {
-  std::string status;  ///< "ok" (termination altitude reached), "time_limit", "solver_failure"
+  /// "ok" (termination altitude reached), "time_limit" (TSTOP), "model_range" (the flight reached
+  /// the end of a model's range: the atmosphere's ceiling or floor, or a fixed step left a model's
+  /// range), "solver_failure". The last two are failures (failed(): exit 3, rows kept).
+  std::string status;
   std::string message;
   double range_m = 0.0, cross_range_m = 0.0;
   double apogee_m = 0.0, apogee_above_launch_m = 0.0, apogee_time_s = 0.0;
@@ -81,6 +91,8 @@ struct FlightSummary {
   /// Legacy loop: range_m (= final XI, XIO included), flight_time_s, apogee_m/_time_s (largest
   /// ALT at full steps), max_mach, max_qbar_pa (full steps) are the listing's own (OUTAB) values.
   bool listing_values = false;
+  /// The flight did not end normally ("model_range" or "solver_failure"): exit 3.
+  bool failed() const { return status == "model_range" || status == "solver_failure"; }
 };
 
 struct FlightResult {
