@@ -136,6 +136,11 @@ BOOST_AUTO_TEST_CASE(a_tail_slide_flies_with_cvode_and_rk4) {
         BOOST_TEST(r.summary.flight_time_s == ref.summary.flight_time_s, boost::test_tools::tolerance(1e-4));
     }
   }
+  // The 1983 loop (its own ATAN, statement 912, and fixed steps) flies it too; its flight time
+  // agrees within its 0.01-s step and α convention: 0.05 s.
+  const FlightResult legacy = simulate(sys, options_for(IntegratorKind::Legacy));
+  BOOST_TEST(legacy.summary.status == "ok");
+  BOOST_TEST(std::abs(legacy.summary.flight_time_s - ref.summary.flight_time_s) < 0.05);
 }
 
 // ------------------------------------------------------------ the atmosphere's range ----
