@@ -31,6 +31,9 @@ struct RunOptions {
   Rk4Settings rk4{0.0, 0.0, true};  ///< dt_burn/dt_coast ≤ 0 → the vehicle file's DEL2/DEL1
   double sample_dt = 0.0;   ///< 0 → the vehicle file's sample_dt_s
   LegacySettings legacy;    ///< --integrator legacy; output_dt ≤ 0 → sample_dt
+  /// false → summary only: sample rows are neither evaluated nor kept (events, start and end
+  /// still are), for studies that need only FlightSummary. CVODE's steps do not depend on it.
+  bool record_rows = true;
 };
 
 /// One column of the trajectory table.
@@ -99,7 +102,7 @@ struct FlightResult {
   std::vector<std::vector<double>> rows;  ///< trajectory table (trajectory_columns())
   std::vector<std::string> row_event;     ///< per row: the event's name, empty for samples
   /// Per row: the state vector (SixDof::layout()) and the launch mode it was recorded with, so
-  /// that any derived quantity can be re-evaluated (io/tables.hpp: the OUTPU tables).
+  /// that any derived quantity can be re-evaluated (legacy/tables.hpp: the OUTPU tables).
   std::vector<std::vector<double>> row_state;
   std::vector<int> row_mode;
   std::vector<EventRecord> events;
