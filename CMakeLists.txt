@@ -22,6 +22,23 @@ add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-con
 # No fused multiply-add contraction: keeps results identical between builds (legacy parity).
 add_compile_options(-ffp-contract=off)
 
+# Hardening builds (scripts/sanitize-and-fuzz.sh; docs/hardening.md):
+#   -DBALSIM_SANITIZE=address,undefined  every target compiled and linked with these sanitizers
+#   -DBALSIM_FUZZ=ON                     (clang) the libFuzzer targets of fuzz/, the library
+#                                        instrumented for them (-fsanitize=fuzzer-no-link)
+set(BALSIM_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined")
+option(BALSIM_FUZZ "Build the libFuzzer targets in fuzz/ (clang)" OFF)
+if(BALSIM_SANITIZE)
+  add_compile_options(-fsanitize=${BALSIM_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=${BALSIM_SANITIZE})
+endif()
+if(BALSIM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "BALSIM_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 file(GLOB_RECURSE BALSIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cpp)
 list(FILTER BALSIM_SOURCES EXCLUDE REGEX ".*/src/cli/.*")
 file(GLOB BALSIM_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cpp)
@@ -54,6 +71,10 @@ if(MPI_CXX_FOUND)
   target_link_libraries(balsim PRIVATE MPI::MPI_CXX)
   target_compile_definitions(balsim PRIVATE BALSIM_HAVE_MPI)
   set(BALSIM_HAVE_MPI ON)
+endif()
+
+if(BALSIM_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 enable_testing()

@@ -83,7 +83,7 @@ int cmd_envelope(const EnvArgs& a) {
   if (!a.in.no_plots) {
     std::vector<std::string> args = {"envelope", dir.string()};
     if (!a.footprint.empty()) args.push_back(a.footprint);
-    const std::string problem = run_python(a.in.python, footprint_script(a.in), args);
+    const std::string problem = run_python_script(a.in.python, footprint_script(a.in), args, dir, {"envelope.png"});
     if (!problem.empty()) {
       std::fprintf(stderr, "balsim: warning: no plot: %s\n", problem.c_str());
       return 1;

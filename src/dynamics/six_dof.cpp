@@ -77,6 +77,9 @@ void SixDof::check_launch_state() const {
   std::size_t k = 0;
   for (std::size_t i = 1; i < keys.size(); ++i)
     if (std::abs(keys[i].second) > std::abs(keys[k].second)) k = i;
+  // Only a launch value whose square overflows (> √DBL_MAX ≈ 1.3e154) is named; other causes
+  // (e.g. a wind of 1e308) are left to fail in flight (exit 3, docs/models/flight-limits.md).
+  if (!(std::abs(keys[k].second) > 1e154)) return;
   throw InputError(keys[k].first, "the launch state (u, v, w = " + message_number(L.u0_mps) + ", " +
                                       message_number(L.v0_mps) + ", " + message_number(L.w0_mps) +
                                       " m/s; p, q, r = " + message_number(L.p0_radps) + ", " +
