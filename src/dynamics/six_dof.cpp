@@ -53,7 +53,7 @@ void SixDof::check_launch_state() const {
   const double lo = atmosphere_.min_altitude_m(), hi = atmosphere_.flight_ceiling_m();
   if (!(L.altitude_m >= lo && L.altitude_m < hi))
     throw InputError("launch.altitude_m",
-                     "got " + message_number(L.altitude_m) + " m; expected a launch altitude inside the " +
+                     "got " + message_number(L.altitude_m) + " m, outside the model; expected a launch altitude inside the " +
                          (vehicle_.atmosphere.model == AtmosphereModel::US1976 ? "US1976" : "Legacy1962") +
                          " atmosphere's flight range [" + message_number(lo) + ", " + message_number(hi) + ") m");
   // Absurd but finite speeds or rates (e.g. 1e308) overflow the forces: the launch state must
