@@ -110,7 +110,7 @@ nlohmann::json run_summary_json(const SixDof& sys, const FlyOptions& o, const Ru
   if (r.summary.listing_values)
     j["legacy_note"] = "range_m = final XI, apogee_m = largest ALT above sea level, max_mach, max_qbar_pa: the "
                        "1983 loop's own values, sampled at full steps (docs/legacy.md)";
-  if (r.summary.status == "solver_failure") {
+  if (r.summary.failed()) {  // solver_failure or model_range
     nlohmann::json state;
     const auto names = sys.layout().names();
     for (std::size_t i = 0; i < names.size() && i < r.y_final.size(); ++i) state[names[i]] = r.y_final[i];

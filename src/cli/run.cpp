@@ -165,7 +165,7 @@ int run_case(const RunArgs& a, const Vehicle& v, OutputSet& files, const fs::pat
 
   const RunOptions opt = run_options(fly_options(a), v);
   FlightResult r = simulate_or_fail(sys, opt);
-  if (const std::string bad = non_finite_summary_value(r.summary); !bad.empty() && r.summary.status != "solver_failure") {
+  if (const std::string bad = non_finite_summary_value(r.summary); !bad.empty() && !r.summary.failed()) {
     r.summary.status = "solver_failure";  // never exit 0 with a non-finite result
     r.summary.message = "the flight's " + bad + " is not a finite number (a model input far outside its range?)";
   }
@@ -183,8 +183,9 @@ int run_case(const RunArgs& a, const Vehicle& v, OutputSet& files, const fs::pat
   if (out.tables > 0 && !r.rows.empty()) files.write(sub / "tables.txt", tables_text(sys, r, out.tables, out.units, out.case_name));
   summary_out = r.summary;
 
-  if (r.summary.status == "solver_failure") {
-    std::cerr << "balsim: solver failure: " << r.summary.message << "\n";
+  if (r.summary.failed()) {
+    std::cerr << "balsim: " << (r.summary.status == "model_range" ? "out of model range: " : "solver failure: ")
+              << r.summary.message << "\n";
     const auto names = sys.layout().names();
     std::cerr << fmt::format("balsim: last good state at t = {:.17g} s:", r.integration.t_final);
     for (std::size_t i = 0; i < names.size() && i < r.y_final.size(); ++i)
