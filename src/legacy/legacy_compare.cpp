@@ -163,8 +163,8 @@ LegacyComparison compare_legacy(const SixDof& sys, const CompareOptions& o) {
     results.push_back(simulate(sys, x.opt));
     const FlightResult& r = results.back();
     c.runs.push_back(summarize(x.key, x.what, v, r));
-    if (r.summary.status == "solver_failure")
-      c.warnings.push_back(std::string(x.key) + ": solver failure: " + r.summary.message);
+    if (r.summary.failed())
+      c.warnings.push_back(std::string(x.key) + ": " + r.summary.status + ": " + r.summary.message);
     for (std::size_t i = 0; i < r.rows.size(); ++i)
       if (is_grid_row(r.row_event[i])) times.push_back(r.rows[i][0]);
   }

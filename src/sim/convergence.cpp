@@ -106,7 +106,7 @@ std::array<double, kNumStudyQuantities> summary_values(const FlightSummary& s) {
 }
 
 std::string status_of(const FlightResult& r) {
-  if (r.summary.status == "solver_failure") return r.summary.status;
+  if (r.summary.failed()) return r.summary.status;
   const auto v = summary_values(r.summary);
   for (std::size_t q = 0; q < kSummaryQuantities; ++q)
     if (!std::isfinite(v[q])) return "diverged";

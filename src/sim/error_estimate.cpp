@@ -147,7 +147,7 @@ std::vector<EstimatedQuantity> estimate_summary_errors(const FlightSummary& a, c
 ErrorEstimateReport estimate_run_errors(const SixDof& sys, const RunOptions& opt, const FlightResult& primary) {
   ErrorEstimateReport rep;
   rep.plan = plan_error_estimate(sys, opt);
-  if (primary.summary.status == "solver_failure") {
+  if (primary.summary.failed()) {
     rep.note = "the run itself failed; no error estimate";
     return rep;
   }
