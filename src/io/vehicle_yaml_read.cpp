@@ -187,10 +187,14 @@ std::vector<CaseSpec> read_cases(MapReader& top) {
     cs.name = c.string("name", std::nullopt);
     if (!names.insert(cs.name).second)
       c.fail("name", "case '" + cs.name + "' given twice; expected unique names");
-    YAML::Node rest(YAML::NodeType::Map);
+    // Emitted key by key: inserting the file's nodes into a new map would make yaml-cpp copy
+    // every node of the file into it (O(file) per case, O(N^2) for N cases).
+    YAML::Emitter rest;
+    rest << YAML::BeginMap;
     for (const std::string& k : c.keys())
-      if (k != "name") rest[k] = c.value(k);
-    cs.overrides_yaml = YAML::Dump(rest);
+      if (k != "name") rest << YAML::Key << k << YAML::Value << c.value(k);
+    rest << YAML::EndMap;
+    cs.overrides_yaml = rest.c_str();
     cs.line = n[i].Mark().line + 1;
     out.push_back(std::move(cs));
   }
