@@ -76,10 +76,13 @@ inline std::string high_flyer() {
                             {"[0.2, 0]", "[10.0, 0]"}});
 }
 
-/// The kick rocket without a rail at 90° elevation with a 2.5 kN, 0.2-s motor: it climbs ≈ 73 m
-/// straight up and slides back tail first (u < 0, w = 0: α was atan2(0, u < 0) = 180°).
+/// The kick rocket on a 0.5-m rail at 90° elevation with a 2.5 kN, 0.2-s motor: it climbs ≈ 73 m
+/// straight up and slides back tail first (u < 0, w = 0: α was atan2(0, u < 0) = 180°). The short
+/// rail holds it until the thrust (0 N at t = 0) exceeds its weight: with no launcher at all, the
+/// flight would end at t = 0 by ground contact (the first step sinks below the launch height;
+/// docs/integrators.md, events that start at zero).
 inline std::string tail_slider() {
-  return edited(kRailKick, {{"rail_length_m: 10", "rail_length_m: 0"},
+  return edited(kRailKick, {{"rail_length_m: 10", "rail_length_m: 0.5"},
                             {"elevation_deg: 30", "elevation_deg: 90"},
                             {"propellant_mass_kg: 0.0441", "propellant_mass_kg: 0.23"},
                             {"[0.01, 500]", "[0.01, 2500]"},
