@@ -1,4 +1,4 @@
-// balsim benchmarks (GitHub issue #3 §4): cost of one rhs evaluation, of one complete
+// balsim benchmarks: cost of one rhs evaluation, of one complete
 // flight (CVODE at several tolerances, RK4 at two step pairs), flights per second, memory
 // per flight, and the split of a CVODE flight into rhs, event functions and CVODE's own work.
 //

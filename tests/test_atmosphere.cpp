@@ -2,7 +2,7 @@
 // References: the published standard-atmosphere rows in tests/data/us1976_table.csv (they
 // are the ICAO 1993 table, see us1976_matches_every_published_row), the 1976 layer-base
 // pressures and 86 km values, the values derived from the 1976 equations quoted in
-// /work/shared/data/us1976/README.md, and hand calculations of (2.9,1–5) made with
+// the provenance notes of tests/data/us1976_table.csv (the US 1976 publication), and hand calculations of (2.9,1–5) made with
 // `bc -l` at scale 40.
 #define BOOST_TEST_MODULE atmosphere
 #include <boost/test/unit_test.hpp>

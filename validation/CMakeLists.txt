@@ -1,4 +1,4 @@
-# Validation programs (GitHub issue #3 §3). Each is a ctest test with label `validation`:
+# Validation programs. Each is a ctest test with label `validation`:
 #   ctest --test-dir BUILD -L validation
 # Outputs (markdown tables, JSON time histories for the plots) go to BUILD/validation/out;
 # scripts/validation-report.sh turns them into validation/REPORT.md and the PNGs.

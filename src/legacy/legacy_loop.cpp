@@ -1,5 +1,5 @@
 // balsim — the 1983 main loop (documented in include/balsim/legacy/legacy_loop.hpp and
-// docs/legacy.md). Seed line numbers refer to /work/shared/seed/000_578b7f1573bae375.txt.
+// docs/legacy.md). Line numbers ~N refer to the plain-text transcription of DRES SM 1081.
 #include "balsim/legacy/legacy_loop.hpp"
 
 #include <algorithm>

@@ -1,8 +1,8 @@
 // balsim — the 1983 BALSIM main loop as an integrator (`--integrator legacy`).
 //
 // Source: listing A1.5 of DRES SM 1081 (seed lines ~1330–2085: MAIN labels 1–5, the block
-// 300–331, 202, 231–299; subroutine RUNK1 ~2295), read as /work/shared/design/legacy-loop.md
-// §1–2 explains; docs/legacy.md lists every behaviour reproduced and every one left out.
+// 300–331, 202, 231–299; subroutine RUNK1 ~2295), read as docs/legacy.md
+// explains; docs/legacy.md lists every behaviour reproduced and every one left out.
 //
 // It integrates the SAME right-hand side as the other integrators (SixDof), through
 // legacy_block() and evaluate_pass() (legacy/legacy_pass.hpp), the way the loop does:

@@ -1,4 +1,4 @@
-// balsim — the convergence study behind `balsim converge` (GitHub issue #3 §1).
+// balsim — the convergence study behind `balsim converge`.
 //
 // Every run flies the same vehicle; its summary quantities and its trajectory on the common
 // sample grid t_k = k·sample_dt are compared with a reference:

@@ -1,4 +1,4 @@
-// balsim — estimated integration error of one run (`balsim run --error-estimate`, issue #3 §2).
+// balsim — estimated integration error of one run (`balsim run --error-estimate`).
 //
 // The run is repeated with a more accurate setting and every summary quantity gets
 //   error_estimate = factor · |value − value_check|, floored at round-off (4·ε·|value|):
