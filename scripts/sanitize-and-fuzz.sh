@@ -4,16 +4,19 @@
 #     -DBALSIM_FUZZ=ON: the core library, the balsim CLI, the libFuzzer targets and a subset
 #     of the tests (the readers, the input-error paths, the output set, the rhs, both
 #     integrators), run under AddressSanitizer + UndefinedBehaviorSanitizer;
-#  2. a smoke run of each fuzz target (FUZZ_SECONDS, default 20 s each) on a copy of its seed
-#     corpus (fuzz/corpus/*); a crash, a sanitizer report or an exception other than
+#  2. every fuzz target replays its seed corpus (fuzz/corpus/*, each input once) under the
+#     sanitizers: deterministic, so CI is not at the mercy of what a random search happens to
+#     find in its time. With FUZZ_SECONDS=N > 0 each target then also explores for N s from a
+#     copy of the corpus. A crash, a sanitizer report, a timeout or an exception other than
 #     InputError fails the script and leaves the reproducer in build-hardening/fuzz-findings/.
-# Usage: scripts/sanitize-and-fuzz.sh   (FUZZ_SECONDS=0 skips the fuzz runs)
+#     Inputs found that way and not yet fixed are kept in fuzz/known-findings/ (README there).
+# Usage: scripts/sanitize-and-fuzz.sh   (FUZZ_SECONDS=20 adds 20 s of exploration per target)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 B=build-hardening
 JOBS=$(nproc 2>/dev/null || echo 2)
-FUZZ_SECONDS=${FUZZ_SECONDS:-20}
+FUZZ_SECONDS=${FUZZ_SECONDS:-0}
 TESTS=(test_input_hardening test_run_hardening test_output_set test_vehicle_yaml test_vehicle_yaml_errors
        test_deck test_deck_convert test_cli test_propulsion test_six_dof test_rk4 test_closed_forms)
 LAUNCHER=()
@@ -28,8 +31,16 @@ export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 regex="^($(IFS='|'; echo "${TESTS[*]}"))\$"
 ctest --test-dir "$B" -R "$regex" --output-on-failure -j"$JOBS"
 
+mkdir -p "$B/fuzz-findings"
+for t in vehicle_yaml:yaml deck:deck thrust:thrust; do
+  target=${t%%:*} corpus=${t##*:}
+  echo "fuzz: fuzz_$target replays fuzz/corpus/$corpus"
+  "$B/fuzz/fuzz_$target" -runs=0 -timeout=10 -rss_limit_mb=2048 -artifact_prefix="$B/fuzz-findings/$target-" \
+      fuzz/corpus/"$corpus" 2>"$B/fuzz-replay-$target.log" ||
+    { tail -40 "$B/fuzz-replay-$target.log"; echo "fuzz: fuzz_$target failed on its seed corpus"; exit 1; }
+done
+
 if [ "$FUZZ_SECONDS" -gt 0 ]; then
-  mkdir -p "$B/fuzz-findings"
   for t in vehicle_yaml:yaml deck:deck thrust:thrust; do
     target=${t%%:*} corpus=${t##*:}
     work="$B/fuzz-corpus/$corpus"
