@@ -72,7 +72,7 @@ BOOST_AUTO_TEST_CASE(projectile_apogee_and_impact_located_to_1e_9_s) {
   BOOST_TEST(r.events[1].name == "impact");
   const double dt_apogee = r.events[0].t - v0 / kG, dt_impact = r.events[1].t - 2 * v0 / kG;
   BOOST_TEST_MESSAGE("projectile: apogee dt " << dt_apogee << " s, impact dt " << dt_impact << " s");
-  BOOST_TEST(std::abs(dt_apogee) < 1e-9);  // the brief's event-time requirement
+  BOOST_TEST(std::abs(dt_apogee) < 1e-9);  // the required event-time accuracy
   BOOST_TEST(std::abs(dt_impact) < 1e-9);
   BOOST_TEST(r.t_final == r.events[1].t);
   // Apogee height H = v0²/(2g); 1e-9 m ≫ rtol·H ≈ 1.3e-10 m.

@@ -222,7 +222,7 @@ BOOST_AUTO_TEST_CASE(thrust_driven_error_is_first_order_rk4_aligned_fourth) {
   const Errors rk4 = convergence(powered_climb(), IntegratorKind::Rk4, hs);
   BOOST_TEST_MESSAGE("powered climb, legacy:" << show(legacy));
   BOOST_TEST_MESSAGE("powered climb, rk4 aligned:" << show(rk4));
-  // Measured 0.995, 0.996, 0.998 and 3.989, 3.994, 3.999; the bands are the brief's.
+  // Measured 0.995, 0.996, 0.998 and 3.989, 3.994, 3.999; the bands are the accepted ones for first and fourth order.
   for (double p : legacy.orders()) BOOST_TEST((p > 0.8 && p < 1.2), "legacy order " << p);
   for (double p : rk4.orders()) BOOST_TEST((p > 3.5 && p < 4.5), "rk4 order " << p);
   BOOST_TEST(legacy.err.back() > 100 * rk4.err.front());  // and large: 8 cm at h = 1/64 vs 0.13 mm at 1/8

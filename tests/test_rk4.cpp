@@ -74,7 +74,7 @@ BOOST_AUTO_TEST_CASE(fourth_order_convergence_on_oscillator) {
   const double e1 = err(0.1), e2 = err(0.05);
   const double order = std::log2(e1 / e2);
   BOOST_TEST_MESSAGE("oscillator: errors " << e1 << ", " << e2 << " → order " << order);
-  BOOST_TEST(order > 3.9);  // the brief's window around 4
+  BOOST_TEST(order > 3.9);  // the accepted window around 4
   BOOST_TEST(order < 4.1);
 }
 
@@ -88,7 +88,7 @@ BOOST_AUTO_TEST_CASE(projectile_events_exact) {
   BOOST_REQUIRE_EQUAL(r.events.size(), 2u);
   const double da = r.events[0].t - v0 / kG, di = r.events[1].t - 2 * v0 / kG;
   BOOST_TEST_MESSAGE("projectile: apogee dt " << da << ", impact dt " << di);
-  // Location to 1e-12 s on an exact (quadratic) RK4 solution: the brief's 1e-9.
+  // Location to 1e-12 s on an exact (quadratic) RK4 solution: well inside the required 1e-9.
   BOOST_TEST(std::abs(da) < 1e-9);
   BOOST_TEST(std::abs(di) < 1e-9);
   BOOST_TEST(r.t_final == r.events[1].t);
@@ -129,9 +129,9 @@ BOOST_AUTO_TEST_CASE(order_drops_when_straddling_and_recovers_aligned) {
   const double p_aligned = std::log2(a1 / a2), p_straddle = std::log2(u1 / u2);
   BOOST_TEST_MESSAGE("relaxation: aligned " << a1 << ", " << a2 << " → order " << p_aligned
                      << "; straddling " << u1 << ", " << u2 << " → order " << p_straddle);
-  BOOST_TEST(p_aligned > 3.9);  // the brief's window around 4
+  BOOST_TEST(p_aligned > 3.9);  // the accepted window around 4
   BOOST_TEST(p_aligned < 4.1);
-  BOOST_TEST(p_straddle > 0.5);  // first order: the brief's "drop to ~1-2"
+  BOOST_TEST(p_straddle > 0.5);  // first order: the expected drop to ~1-2
   BOOST_TEST(p_straddle < 2.0);
   BOOST_TEST(u2 > 100 * a2);
 }
