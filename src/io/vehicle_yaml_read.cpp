@@ -204,23 +204,6 @@ std::vector<CaseSpec> read_cases(MapReader& top) {
 
 }  // namespace
 
-YAML::Node load_yaml_document(const std::string& text, const std::string& source_name) {
-  std::vector<YAML::Node> docs;
-  try {
-    docs = YAML::LoadAll(text);
-  } catch (const YAML::Exception& e) {
-    throw InputError(source_name, e.mark.line + 1, e.mark.column + 1, "",
-                     "YAML syntax error: " + e.msg);
-  }
-  if (docs.size() > 1) {  // a second document would be silently ignored: refuse it
-    const YAML::Mark m = docs[1].Mark();
-    throw InputError(source_name, m.is_null() ? 0 : m.line + 1, m.is_null() ? 0 : m.column + 1, "",
-                     "the file holds " + std::to_string(docs.size()) +
-                         " YAML documents (separated by '---'); expected one vehicle document");
-  }
-  return docs.empty() ? YAML::Node() : docs.front();
-}
-
 VehicleFile parse_vehicle_file(const std::string& text, const std::string& source_name,
                                const std::string& base_dir) {
   return parse_vehicle_document(load_yaml_document(text, source_name), source_name, base_dir);
