@@ -18,3 +18,6 @@ set_tests_properties(install PROPERTIES LABELS install TIMEOUT 300)
 if(BALSIM_HAVE_MPI AND TARGET test_montecarlo_cli)
   target_compile_definitions(test_montecarlo_cli PRIVATE BALSIM_HAVE_MPI)
 endif()
+# Tests of inputs and flights that once hung or crept for minutes: a hang must fail fast
+# (each runs in well under a second now).
+set_tests_properties(test_yaml_pathologies test_model_range_in_flight PROPERTIES TIMEOUT 30)

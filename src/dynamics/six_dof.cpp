@@ -141,6 +141,7 @@ void SixDof::project(Vec y) const {
 void SixDof::rhs(double t, ConstVec y, Vec ydot, const Branch& branch) const {
   FlightPoint fp;
   evaluate_impl(t, y, branch, fp, ydot, nullptr, /*rhs_only=*/true);
+  require_finite(fp, ydot);
 }
 
 void SixDof::evaluate(double t, ConstVec y, const Branch& branch, FlightPoint& fp, Vec ydot) const {
@@ -149,6 +150,7 @@ void SixDof::evaluate(double t, ConstVec y, const Branch& branch, FlightPoint& f
 
 void SixDof::evaluate_dynamics(double t, ConstVec y, const Branch& branch, FlightPoint& fp) const {
   evaluate_impl(t, y, branch, fp, {}, nullptr, /*rhs_only=*/true);
+  require_finite(fp, {});
 }
 
 void SixDof::evaluate(double t, ConstVec y, const Branch& branch, FlightPoint& fp, Vec ydot,

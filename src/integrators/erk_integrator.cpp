@@ -187,12 +187,10 @@ class ErkStepper final : public Stepper {
 
  private:
   double recover(bool& use_last_good) {
-    if (steps_since_reset_ > 0) {
-      double tn = 0.0;
-      if (ERKStepGetCurrentTime(mem_.get(), &tn) == ARK_SUCCESS &&
-          ERKStepGetDky(mem_.get(), tn, 0, y_.get()) == ARK_SUCCESS)
-        return tn;
-    }
+    // The last completed step's end, not ERKStepGetCurrentTime: after a failed attempt that is
+    // the rejected trial time, beyond the state ERKStepGetDky can give.
+    if (steps_since_reset_ > 0 && ERKStepGetDky(mem_.get(), last_good_t_, 0, y_.get()) == ARK_SUCCESS)
+      return last_good_t_;
     use_last_good = true;
     return t_;
   }

@@ -406,10 +406,11 @@ IntegrationResult Driver::run() {
   } catch (const SolverError& e) {
     return finish(Status::SolverFailure, e.what(), st_.y());
   } catch (const OutOfModelRange& e) {
-    if (!st_.fixed_step()) throw;
-    // A fixed step cannot be retried smaller: the run ends on the latest state it reached —
-    // the last step's end, or a partial step recorded inside the failing step — keeping every
-    // row and counter computed so far.
+    // A fixed step cannot be retried smaller; an adaptive stepper passes one on when the root
+    // function (the event functions) met it, or when its retries could not get past it
+    // (sundials_callbacks.hpp). The run ends on the latest state it reached — the last step's
+    // end, or a partial step recorded inside the failing step — keeping every row and counter
+    // computed so far (status model_range).
     const double t_step = t_good_;
     t_ = t_good_;
     std::vector<double> y = y_good_;

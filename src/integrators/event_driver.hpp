@@ -21,8 +21,10 @@
 //    restarts from that state. A g that is identically 0 never fires; an event never fires
 //    twice at one time.
 //  * A solver failure ends the run with Status::SolverFailure, the last good state and
-//    everything recorded up to it; exceptions from rhs/g propagate (fixed-step steppers: an
-//    OutOfModelRange ends the run as a failure on the latest state reached).
+//    everything recorded up to it. An OutOfModelRange that reaches the driver (any stepper:
+//    from a fixed step, from the event functions, or an adaptive stepper's retries that cannot
+//    get past a model's limit) ends the run the same way, on the latest state reached, with
+//    a step_left_model_range() message; other exceptions from rhs/g propagate.
 #pragma once
 
 #include "balsim/integrators/ode_system.hpp"

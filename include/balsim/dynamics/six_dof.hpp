@@ -139,6 +139,9 @@ class SixDof final : public OdeSystem {
   /// rhs_only: output-only quantities (fp.euler) are skipped (rhs(), evaluate_dynamics()).
   void evaluate_impl(double t, ConstVec y, const Branch& branch, FlightPoint& fp, Vec ydot,
                      const SuppliedTerms* supplied, bool rhs_only = false) const;
+  /// OutOfModelRange naming the term unless the forces, moments and `ydot` are finite
+  /// (rhs(), evaluate_dynamics(); src/dynamics/six_dof_finite.cpp).
+  void require_finite(const FlightPoint& fp, ConstVec ydot) const;
 
   Vehicle vehicle_;
   StateLayout layout_;
