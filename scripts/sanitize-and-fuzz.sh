@@ -18,12 +18,20 @@ B=build-hardening
 JOBS=$(nproc 2>/dev/null || echo 2)
 FUZZ_SECONDS=${FUZZ_SECONDS:-0}
 TESTS=(test_input_hardening test_run_hardening test_output_set test_vehicle_yaml test_vehicle_yaml_errors
-       test_deck test_deck_convert test_cli test_propulsion test_six_dof test_rk4 test_closed_forms)
-LAUNCHER=()
-command -v ccache >/dev/null && LAUNCHER=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+       test_yaml_pathologies test_deck test_deck_convert test_cli test_propulsion test_six_dof test_rk4
+       test_closed_forms test_event_driver test_model_range_in_flight)
+# The cost of this stage is compiling and linking under the sanitizers, so (docs/hardening.md):
+# -O1 (the level the AddressSanitizer documentation suggests; it compiles faster than -O2),
+# line tables only (-g1, set with BALSIM_SANITIZE: enough for the reports' stack traces),
+# lld when installed (links the sanitized executables several times faster than ld.bfd), and
+# only the targets run below. A unity build would save most of the header parsing but does not
+# compile: several sources define the same constants in anonymous namespaces.
+OPTS=(-DCMAKE_BUILD_TYPE=Sanitize -DCMAKE_CXX_FLAGS_SANITIZE=-O1)
+command -v ccache >/dev/null && OPTS+=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+command -v ld.lld >/dev/null && OPTS+=(-DCMAKE_EXE_LINKER_FLAGS=-fuse-ld=lld -DCMAKE_SHARED_LINKER_FLAGS=-fuse-ld=lld)
 
-cmake -S . -B "$B" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
-      -DBALSIM_SANITIZE=address,undefined -DBALSIM_FUZZ=ON "${LAUNCHER[@]}" >/dev/null
+cmake -S . -B "$B" -DCMAKE_CXX_COMPILER=clang++ -DBALSIM_SANITIZE=address,undefined -DBALSIM_FUZZ=ON \
+      "${OPTS[@]}" >/dev/null
 cmake --build "$B" -j"$JOBS" --target balsim fuzz_vehicle_yaml fuzz_deck fuzz_thrust "${TESTS[@]}"
 
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1

@@ -11,7 +11,7 @@ PKGS=(build-essential cmake pkg-config
       python3-matplotlib python3-numpy
       librandom123-dev libopenmpi-dev openmpi-bin
       python3-dev pybind11-dev python3-pytest
-      clang libclang-rt-14-dev)   # sanitizer + libFuzzer build (scripts/sanitize-and-fuzz.sh)
+      clang libclang-rt-14-dev lld)   # sanitizer + libFuzzer build (scripts/sanitize-and-fuzz.sh)
 
 missing=()
 for p in "${PKGS[@]}"; do
