@@ -146,18 +146,17 @@ namespace {
 
 /// The minimal vehicle on a 1-m rail, with a wind that is calm up to 300 m and 1e300 m/s at
 /// 400 m: the dynamic pressure overflows as soon as the flight passes 300 m.
-SixDof overflowing_wind_vehicle() {
-  std::string text = fixture::edit(fixture::kMinimal, "launch:\n", "launch:\n  rail_length_m: 1.0\n");
-  text = fixture::edit(text, "aerodynamics:\n",
+std::string overflowing_wind_text() {
+  const std::string text = fixture::edit(fixture::kMinimal, "launch:\n", "launch:\n  rail_length_m: 1.0\n");
+  return fixture::edit(text, "aerodynamics:\n",
                        "environment:\n  wind:\n    - [0, 0, 0, 0]\n    - [300, 0, 0, 0]\n"
                        "    - [400, 1e300, 0, 0]\naerodynamics:\n");
-  return SixDof(parse_vehicle_yaml(text, "overflow.yaml", ""));
 }
 
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(a_wind_that_overflows_the_forces_in_flight_is_a_model_range_failure_for_every_integrator) {
-  const SixDof sys = overflowing_wind_vehicle();
+  const SixDof sys(parse_vehicle_yaml(overflowing_wind_text(), "overflow.yaml", ""));
   const std::size_t alt = trajectory_column("altitude");
   for (IntegratorKind k : {IntegratorKind::Cvode, IntegratorKind::Erk, IntegratorKind::Rk4}) {
     BOOST_TEST_CONTEXT("integrator " << integrator_name(k)) {
@@ -189,12 +188,8 @@ BOOST_AUTO_TEST_CASE(a_wind_that_overflows_the_forces_in_flight_is_a_model_range
 
 BOOST_AUTO_TEST_CASE(the_cli_exits_3_with_the_trajectory_up_to_the_failure) {
   const auto dir = testing::fresh_dir("model_range", "cli");
-  std::string text = fixture::edit(fixture::kMinimal, "launch:\n", "launch:\n  rail_length_m: 1.0\n");
-  text = fixture::edit(text, "aerodynamics:\n",
-                       "environment:\n  wind:\n    - [0, 0, 0, 0]\n    - [300, 0, 0, 0]\n"
-                       "    - [400, 1e300, 0, 0]\naerodynamics:\n");
   const auto vehicle = dir / "overflow.yaml";
-  { std::ofstream(vehicle) << text; }
+  { std::ofstream(vehicle) << overflowing_wind_text(); }
   const auto out = dir / "out";
   const int rc = testing::run_balsim("run '" + vehicle.string() + "' -q --output-dir '" + out.string() + "'",
                                      dir / "log.txt");
