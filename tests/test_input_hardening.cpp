@@ -62,7 +62,8 @@ BOOST_AUTO_TEST_SUITE(yaml)
 
 BOOST_AUTO_TEST_CASE(a_second_document_is_rejected) {
   const std::string text = kMinimal + "---\nname: second\n";
-  expect_error(text, line_of(text, "name: second"), {"more than one YAML document", "expected one vehicle document"});
+  // Located at the '---' that starts the second document.
+  expect_error(text, line_of(text, "---"), {"more than one YAML document", "expected one vehicle document"});
 }
 
 BOOST_AUTO_TEST_CASE(a_number_tagged_as_string_is_rejected_like_a_quoted_one) {
