@@ -11,3 +11,7 @@ target_compile_definitions(bench_balsim PRIVATE BALSIM_SOURCE_DIR="${CMAKE_SOURC
 add_executable(bench_montecarlo bench_montecarlo.cpp)
 target_link_libraries(bench_montecarlo PRIVATE balsim_core benchmark::benchmark)
 target_compile_definitions(bench_montecarlo PRIVATE BALSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# The accuracy/cost table behind `--accuracy` (docs/integrators.md):  build/bench/bench_accuracy
+add_executable(bench_accuracy bench_accuracy.cpp)
+target_link_libraries(bench_accuracy PRIVATE balsim_core)
+target_compile_definitions(bench_accuracy PRIVATE BALSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -18,3 +18,9 @@ set_tests_properties(install PROPERTIES LABELS install TIMEOUT 300)
 if(BALSIM_HAVE_MPI AND TARGET test_montecarlo_cli)
   target_compile_definitions(test_montecarlo_cli PRIVATE BALSIM_HAVE_MPI)
 endif()
+# test_integrator_session interposes SUNDIALS constructors to count them: the libraries' calls
+# must resolve to the executable's definitions.
+if(TARGET test_integrator_session)
+  set_target_properties(test_integrator_session PROPERTIES ENABLE_EXPORTS ON)
+  target_link_libraries(test_integrator_session PRIVATE SUNDIALS::cvode SUNDIALS::arkode SUNDIALS::nvecserial ${CMAKE_DL_LIBS})
+endif()

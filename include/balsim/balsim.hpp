@@ -86,6 +86,9 @@ struct FlyOptions {
   std::string method = "adams";      ///< CVODE: adams | bdf
   std::string erk_table;             ///< erk: the embedded table ("" → ErkSettings' default)
   std::optional<double> rtol, atol;  ///< cvode/erk tolerances (defaults 1e-10, 1e-8; SI, every component)
+  /// cvode/erk: "dispersion" | "reference" | "extreme" (integrators/accuracy.hpp); "" → the
+  /// vehicle file's simulation.rtol/atol, else the defaults. rtol/atol above override it.
+  std::string accuracy;
   std::optional<long> max_steps;     ///< cvode/erk: most steps between two output times
   std::optional<double> dt_burn, dt_coast;  ///< rk4/legacy steps [s] (DEL2, DEL1)
   bool align = true;                 ///< rk4: steps end on known-time discontinuities

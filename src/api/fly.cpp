@@ -6,6 +6,7 @@
 
 #include <tuple>
 
+#include "balsim/integrators/accuracy.hpp"
 #include "balsim/integrators/erk_integrator.hpp"
 #include "balsim/integrators/integrator.hpp"
 #include "balsim/io/output.hpp"
@@ -65,11 +66,29 @@ RunOptions run_options(const FlyOptions& o, const Vehicle& v) {
   opt.legacy.dt_burn = v.sim.dt_burn_s;  // legacy: DEL2, DEL1, DELPT of the vehicle (after overrides)
   opt.legacy.dt_coast = v.sim.dt_coast_s;
   opt.legacy.output_dt = v.sim.sample_dt_s;
+  // Tolerances: the defaults, then the vehicle file's simulation.rtol/atol, then --accuracy, then
+  // --rtol / --atol (docs/integrators.md, "Tolerances").
+  if (v.sim.rtol) opt.cvode.rtol = opt.erk.rtol = *v.sim.rtol;
+  if (v.sim.atol) {
+    opt.cvode.atol = opt.erk.atol = v.sim.atol->position_m;
+    opt.cvode.atol_groups = opt.erk.atol_groups = *v.sim.atol;
+  }
+  if (!o.accuracy.empty()) {
+    const AccuracyPreset* a = accuracy_preset(o.accuracy);
+    if (!a) throw InputError("accuracy", "got '" + o.accuracy + "'; expected " + accuracy_names());
+    apply_accuracy(*a, opt.cvode, opt.erk);
+  }
   if (o.rtol) opt.cvode.rtol = *o.rtol;
-  if (o.atol) opt.cvode.atol = *o.atol;
+  if (o.atol) {
+    opt.cvode.atol = *o.atol;
+    opt.cvode.atol_groups.reset();
+  }
   if (o.max_steps) opt.cvode.max_steps = *o.max_steps;
   if (o.rtol) opt.erk.rtol = *o.rtol;
-  if (o.atol) opt.erk.atol = *o.atol;
+  if (o.atol) {
+    opt.erk.atol = *o.atol;
+    opt.erk.atol_groups.reset();
+  }
   if (o.max_steps) opt.erk.max_steps = *o.max_steps;
   if (!o.erk_table.empty()) opt.erk.table = o.erk_table;
   if (opt.integrator == IntegratorKind::Erk) validate_erk_settings(opt.erk);
@@ -92,14 +111,24 @@ nlohmann::json run_summary_json(const SixDof& sys, const FlyOptions& o, const Ru
                              {"t_stop_s", v.sim.t_stop_s},
                              {"alt_stop_m", v.sim.alt_stop_m}};
   if (v.listing.any()) settings["physics"] = v.listing == ListingPhysics::all() ? "listing1983" : "listing1983 (partial)";
+  // Groups that differ are written as atol_groups (atol is then the position group's).
+  const auto groups = [&settings](const std::optional<AbsTolGroups>& g) {
+    if (!g || g->is_uniform()) return;
+    settings["atol_groups"] = {{"position_m", g->position_m}, {"velocity_mps", g->velocity_mps},
+                               {"rate_radps", g->rate_radps}, {"attitude", g->attitude},
+                               {"propellant_kg", g->propellant_kg}};
+  };
+  if (!o.accuracy.empty() && integrator_info(opt.integrator).adaptive) settings["accuracy"] = o.accuracy;
   if (opt.integrator == IntegratorKind::Cvode) {
     settings["method"] = o.method;
     settings["rtol"] = opt.cvode.rtol;
     settings["atol"] = opt.cvode.atol;
+    groups(opt.cvode.atol_groups);
   } else if (opt.integrator == IntegratorKind::Erk) {
     settings["table"] = opt.erk.table;
     settings["rtol"] = opt.erk.rtol;
     settings["atol"] = opt.erk.atol;
+    groups(opt.erk.atol_groups);
   } else {
     settings["dt_burn_s"] = opt.rk4.dt_burn;
     settings["dt_coast_s"] = opt.rk4.dt_coast;

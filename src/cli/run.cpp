@@ -28,6 +28,7 @@ struct RunArgs {
   std::string method = "adams";
   std::string erk_table;  // --erk-table; "": ErkSettings' default
   std::optional<double> rtol, atol, dt_burn, dt_coast, sample_dt, t_stop;
+  std::string accuracy;
   std::optional<long> max_steps;
   bool no_align = false;
   std::string formulation, attitude;
@@ -60,6 +61,10 @@ void add_run_options(CLI::App& cmd, RunArgs& a) {
       ->check(CLI::PositiveNumber & CLI::Range(0.0, kMaxRtol));
   cmd.add_option("--atol", a.atol, "cvode/erk absolute tolerance, SI units, every component (default 1e-8, at most 1)")
       ->check(CLI::PositiveNumber & CLI::Range(0.0, kMaxAtol));
+  cmd.add_option("--accuracy", a.accuracy,
+                 "cvode/erk tolerance preset: dispersion (impact error <= 1 m) | reference (position error <= 1 mm; "
+                 "cvode's default) | extreme (<= 0.05 mm); --rtol/--atol override it (docs/integrators.md)")
+      ->check(CLI::IsMember({"dispersion", "reference", "extreme"}));
   cmd.add_option("--max-steps", a.max_steps,
                  "cvode/erk: most steps between two output times (default 2000000, at most 1000000000)")
       ->check(CLI::Range(1L, kMaxCvodeSteps));
@@ -111,6 +116,7 @@ FlyOptions fly_options(const RunArgs& a) {
   o.erk_table = a.erk_table;
   o.rtol = a.rtol;
   o.atol = a.atol;
+  o.accuracy = a.accuracy;
   o.max_steps = a.max_steps;
   o.dt_burn = a.dt_burn;
   o.dt_coast = a.dt_coast;

@@ -20,6 +20,7 @@
 
 #include "cvode_session.hpp"
 #include "event_driver.hpp"
+#include "steppers.hpp"
 #include "integration_common.hpp"
 
 namespace balsim {
@@ -30,10 +31,21 @@ class CvodeStepper final : public Stepper {
  public:
   explicit CvodeStepper(const CvodeSettings& s) : s_(s) {}
   const char* name() const override { return "cvode"; }
+  /// A stepper that has run before reuses its Session (IntegratorSession: one per thread).
   void start(double t0, ConstVec y0) override {
     cb_.attach(*problem_, *branch_);
+    cb_.error = nullptr;
+    cb_.message.clear();
+    cb_.range_message.clear();
     t_ = t0;
-    ses_.emplace(s_, cb_, t0, y0, static_cast<int>(problem_->state_events.size()));
+    reinits_ = 0;
+    const int n_roots = static_cast<int>(problem_->state_events.size());
+    if (ses_ && ses_->fits(y0.size(), n_roots)) {
+      ses_->restart(s_, cb_, t0, y0);
+    } else {
+      ses_.reset();
+      ses_.emplace(s_, cb_, t0, y0, n_roots);
+    }
   }
   void reinit(double t) override {
     ses_->harvest(*stats_, bdf());
@@ -122,6 +134,12 @@ class CvodeStepper final : public Stepper {
 };
 
 }  // namespace
+
+std::unique_ptr<Stepper> make_cvode_stepper(const CvodeSettings& s) {
+  validate_settings(s);
+  return std::make_unique<CvodeStepper>(s);
+}
+
 }  // namespace detail
 
 IntegrationResult integrate_cvode(const Problem& p, const CvodeSettings& s, const Recorder& rec) {

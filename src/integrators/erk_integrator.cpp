@@ -16,6 +16,7 @@
 #include <utility>
 
 #include "event_driver.hpp"
+#include "steppers.hpp"
 #include "fast_nvector.hpp"
 #include "integration_common.hpp"
 #include "sundials_callbacks.hpp"
@@ -73,6 +74,7 @@ void validate_erk_settings(const ErkSettings& s) {
     for (const auto& n : erk_table_names()) all += (all.empty() ? "" : ", ") + n;
     throw InputError("erk.table", "'" + s.table + "' is not an ERK table of SUNDIALS 6.4 (" + all + ")");
   }
+  detail::validate_atol_groups(s.atol_groups, "erk");
 }
 
 namespace detail {
@@ -83,34 +85,42 @@ class ErkStepper final : public Stepper {
  public:
   explicit ErkStepper(const ErkSettings& s) : s_(s) {}
   const char* name() const override { return "erk"; }
+  /// The first run creates every ARKODE object; a later run of the same size and event count
+  /// (IntegratorSession: one stepper per thread) re-initialises them (ERKStepReInit) instead.
   void start(double t0, ConstVec y0) override {
     cb_.attach(*problem_, *branch_);
+    cb_.error = nullptr;
+    cb_.message.clear();
+    cb_.range_message.clear();
     t_ = t0;
-    const auto n = static_cast<sunindextype>(y0.size());
-    SUNContext raw_ctx = nullptr;
-    check(SUNContext_Create(nullptr, &raw_ctx), "SUNContext_Create", t0);
-    ctx_.reset(raw_ctx);
-    y_.reset(require(N_VNew_Serial(n, ctx_.get()), "N_VNew_Serial", t0));
-    if (!s_.stock_vector_kernels) use_fast_serial_kernels(y_.get());
-    std::copy(y0.begin(), y0.end(), N_VGetArrayPointer(y_.get()));
-    dense_.reset(require(N_VClone(y_.get()), "N_VClone", t0));
-    mem_.reset(require(ERKStepCreate(sundials_rhs, t0, y_.get(), ctx_.get()), "ERKStepCreate", t0));
-    void* m = mem_.get();
-    const auto ck = [&](int flag, const char* call) { check(flag, call, t0, cb_.message, FlagFamily::Arkode); };
-    ck(ERKStepSetErrHandlerFn(m, sundials_error_handler, &cb_), "ERKStepSetErrHandlerFn");
-    ck(ERKStepSetUserData(m, &cb_), "ERKStepSetUserData");
-    ck(ERKStepSStolerances(m, s_.rtol, s_.atol), "ERKStepSStolerances");
-    ck(ERKStepSetTableNum(m, table_id(s_.table)), "ERKStepSetTableNum");
-    ck(ERKStepSetMaxNumSteps(m, s_.max_steps), "ERKStepSetMaxNumSteps");
-    if (s_.h_init > 0.0) ck(ERKStepSetInitStep(m, s_.h_init), "ERKStepSetInitStep");
-    if (s_.h_max > 0.0) ck(ERKStepSetMaxStep(m, s_.h_max), "ERKStepSetMaxStep");
+    steps_since_reset_ = 0;
     const auto& ev = problem_->state_events;
+    const auto ck = [&](int flag, const char* call) { check(flag, call, t0, cb_.message, FlagFamily::Arkode); };
+    if (mem_ && n_ == y0.size() && n_roots_ == ev.size()) {
+      // A new run on the same memory: ERKStepReInit, which resets what a fresh ERKStepCreate
+      // starts from (counters, step-size history, first-step estimate) and creates nothing —
+      // ERKStepReset keeps the step-size history and so is not bit-identical to a fresh run.
+      // Measured: the same steps and states; ARKODE evaluates f 2–3 more times at the start
+      // (tests/test_integrator_session.cpp).
+      std::copy(y0.begin(), y0.end(), N_VGetArrayPointer(y_.get()));
+      ck(ERKStepReInit(mem_.get(), sundials_rhs, t0, y_.get()), "ERKStepReInit");
+      base_ = {};  // ERKStepReInit zeroes the counters (the root-function count at the first step)
+    } else {
+      create(t0, y0);
+    }
+    void* m = mem_.get();
+    absolute_tolerance(*problem_, s_.atol, s_.atol_groups, atol_);
+    if (atol_.per_component.empty()) {
+      ck(ERKStepSStolerances(m, s_.rtol, atol_.uniform), "ERKStepSStolerances");
+    } else {
+      if (!atol_vec_) atol_vec_.reset(require(N_VClone(y_.get()), "N_VClone", t0));
+      std::copy(atol_.per_component.begin(), atol_.per_component.end(), N_VGetArrayPointer(atol_vec_.get()));
+      ck(ERKStepSVtolerances(m, s_.rtol, atol_vec_.get()), "ERKStepSVtolerances");
+    }
     if (!ev.empty()) {
-      ck(ERKStepRootInit(m, static_cast<int>(ev.size()), sundials_roots), "ERKStepRootInit");
-      std::vector<int> dir;
-      for (const auto& e : ev) dir.push_back(static_cast<int>(e.direction));
-      ck(ERKStepSetRootDirection(m, dir.data()), "ERKStepSetRootDirection");
-      ck(ERKStepSetNoInactiveRootWarn(m), "ERKStepSetNoInactiveRootWarn");
+      dir_.clear();
+      for (const auto& e : ev) dir_.push_back(static_cast<int>(e.direction));
+      ck(ERKStepSetRootDirection(m, dir_.data()), "ERKStepSetRootDirection");
     }
   }
   void reinit(double t) override {
@@ -163,15 +173,16 @@ class ErkStepper final : public Stepper {
               local_error_report(),
           FlagFamily::Arkode);
   }
-  /// ERKStep's counters are cumulative over resets: read once, at the end.
+  /// ERKStep's counters are cumulative over resets (ERKStepReset) and zeroed by ERKStepReInit:
+  /// read once, at the end.
   void harvest() override {
     if (!mem_) return;
-    void* m = mem_.get();
-    long v = 0;
-    if (ERKStepGetNumSteps(m, &v) == ARK_SUCCESS) stats_->steps += v;
-    if (ERKStepGetNumRhsEvals(m, &v) == ARK_SUCCESS) stats_->rhs_evals += v;
-    if (ERKStepGetNumErrTestFails(m, &v) == ARK_SUCCESS) stats_->error_test_failures += v;
-    if (ERKStepGetNumGEvals(m, &v) == ARK_SUCCESS) stats_->root_evals += v;
+    const Counters c = counters();
+    stats_->steps += c.steps - base_.steps;
+    stats_->rhs_evals += c.rhs - base_.rhs;
+    stats_->error_test_failures += c.etf - base_.etf;
+    stats_->root_evals += c.g - base_.g;
+    base_ = c;
   }
   std::string local_error_report() override {
     if (!mem_) return {};
@@ -186,6 +197,56 @@ class ErkStepper final : public Stepper {
   }
 
  private:
+  void create(double t0, ConstVec y0) {
+    mem_.reset();
+    atol_vec_.reset();
+    dense_.reset();
+    y_.reset();
+    ctx_.reset();
+    n_ = y0.size();
+    const auto n = static_cast<sunindextype>(y0.size());
+    SUNContext raw_ctx = nullptr;
+    check(SUNContext_Create(nullptr, &raw_ctx), "SUNContext_Create", t0);
+    ctx_.reset(raw_ctx);
+    y_.reset(require(N_VNew_Serial(n, ctx_.get()), "N_VNew_Serial", t0));
+    if (!s_.stock_vector_kernels) use_fast_serial_kernels(y_.get());
+    std::copy(y0.begin(), y0.end(), N_VGetArrayPointer(y_.get()));
+    dense_.reset(require(N_VClone(y_.get()), "N_VClone", t0));
+    mem_.reset(require(ERKStepCreate(sundials_rhs, t0, y_.get(), ctx_.get()), "ERKStepCreate", t0));
+    configure(t0);
+    const auto& ev = problem_->state_events;
+    n_roots_ = ev.size();
+    if (!ev.empty()) {
+      const auto ck = [&](int flag, const char* call) { check(flag, call, t0, cb_.message, FlagFamily::Arkode); };
+      ck(ERKStepRootInit(mem_.get(), static_cast<int>(ev.size()), sundials_roots), "ERKStepRootInit");
+      ck(ERKStepSetNoInactiveRootWarn(mem_.get()), "ERKStepSetNoInactiveRootWarn");
+    }
+  }
+  /// The optional inputs of this stepper's settings.
+  void configure(double t0) {
+    void* m = mem_.get();
+    const auto ck = [&](int flag, const char* call) { check(flag, call, t0, cb_.message, FlagFamily::Arkode); };
+    ck(ERKStepSetErrHandlerFn(m, sundials_error_handler, &cb_), "ERKStepSetErrHandlerFn");
+    ck(ERKStepSetUserData(m, &cb_), "ERKStepSetUserData");
+    ck(ERKStepSetTableNum(m, table_id(s_.table)), "ERKStepSetTableNum");
+    ck(ERKStepSetMaxNumSteps(m, s_.max_steps), "ERKStepSetMaxNumSteps");
+    if (s_.h_init > 0.0) ck(ERKStepSetInitStep(m, s_.h_init), "ERKStepSetInitStep");
+    if (s_.h_max > 0.0) ck(ERKStepSetMaxStep(m, s_.h_max), "ERKStepSetMaxStep");
+  }
+
+  struct Counters {
+    long steps = 0, rhs = 0, etf = 0, g = 0;
+  };
+  Counters counters() const {
+    Counters c;
+    void* m = mem_.get();
+    if (ERKStepGetNumSteps(m, &c.steps) != ARK_SUCCESS) c.steps = 0;
+    if (ERKStepGetNumRhsEvals(m, &c.rhs) != ARK_SUCCESS) c.rhs = 0;
+    if (ERKStepGetNumErrTestFails(m, &c.etf) != ARK_SUCCESS) c.etf = 0;
+    if (ERKStepGetNumGEvals(m, &c.g) != ARK_SUCCESS) c.g = 0;
+    return c;
+  }
+
   double recover(bool& use_last_good) {
     if (steps_since_reset_ > 0) {
       double tn = 0.0;
@@ -201,8 +262,12 @@ class ErkStepper final : public Stepper {
   CallbackData cb_;
   double t_ = 0.0, last_good_t_ = 0.0;
   long steps_since_reset_ = 0;
+  std::size_t n_ = 0, n_roots_ = 0;
+  Counters base_;
+  AbsTolerance atol_;
+  std::vector<int> dir_;
   ContextOwner ctx_;
-  VectorOwner y_, dense_;
+  VectorOwner y_, dense_, atol_vec_;
   ErkMemOwner mem_;
 };
 
@@ -214,6 +279,11 @@ IntegrationResult integrate_erk(const Problem& p, const ErkSettings& s, const Re
   validate_erk_settings(s);
   detail::ErkStepper st(s);
   return detail::drive(p, st, rec);
+}
+
+std::unique_ptr<detail::Stepper> detail::make_erk_stepper(const ErkSettings& s) {
+  validate_erk_settings(s);
+  return std::make_unique<ErkStepper>(s);
 }
 
 }  // namespace balsim

@@ -41,27 +41,53 @@ bool strictly_beyond(Direction d, double g) noexcept {
 
 class Driver {
  public:
-  Driver(const Problem& p, Stepper& st, const Recorder& rec)
+  Driver(const Problem& p, Stepper& st, const Recorder& rec, DriverWorkspace* ws)
       : p_(p), st_(st), n_(p.y0.size()), m_(p.state_events.size()), out_(rec, res_.events),
-        tev_(sorted_time_events(p)), grid_(p.t0, p.t_end, p.sample_dt), y_good_(n_),
-        g_lo_(m_), g_hi_(m_), zero_(m_, 0), fired_t_(m_, kNaN), roots_(m_, 0), y_ev_(n_ * m_),
-        tau_(m_) {
+        grid_(p.t0, p.t_end, p.sample_dt), ws_(ws) {
+    lend();  // the workspace's storage (if any), then every buffer filled as for a fresh run
+    sorted_time_events(p, tev_);
+    y_good_.assign(n_, 0.0);
+    g_lo_.assign(m_, 0.0);
+    g_hi_.assign(m_, 0.0);
+    zero_.assign(m_, 0);
+    fired_t_.assign(m_, kNaN);
+    roots_.assign(m_, 0);
+    y_ev_.assign(n_ * m_, 0.0);
+    tau_.assign(m_, 0.0);
+    crossings_.clear();
+    items_.clear();
+    pending_time_.clear();
+    zero_fire_.clear();
     branch_.mode = p.mode0;
     st_.bind(p, branch_, res_.stats);
   }
+  ~Driver() { lend(); }  // swaps the buffers back
+  Driver(const Driver&) = delete;
+  Driver& operator=(const Driver&) = delete;
   IntegrationResult run();
 
  private:
   enum class Next { Continue, SegmentEnd, Terminal, Done };
-  struct Item {
-    double t;
-    int order;  ///< ties: 0 sample, 1 state event, 2 time event
-    std::size_t index;
-  };
-  struct Crossing {
-    std::size_t i;
-    double t;
-  };
+  using Item = DriverWorkspace::Item;
+  using Crossing = DriverWorkspace::Crossing;
+  /// Exchanges every buffer with the workspace's (no-op without one): called at construction
+  /// and destruction, so the workspace gets its (grown) storage back.
+  void lend() {
+    if (!ws_) return;
+    y_good_.swap(ws_->y_good);
+    g_lo_.swap(ws_->g_lo);
+    g_hi_.swap(ws_->g_hi);
+    fired_t_.swap(ws_->fired_t);
+    y_ev_.swap(ws_->y_ev);
+    tau_.swap(ws_->tau);
+    zero_.swap(ws_->zero);
+    roots_.swap(ws_->roots);
+    crossings_.swap(ws_->crossings);
+    items_.swap(ws_->items);
+    pending_time_.swap(ws_->pending_time);
+    zero_fire_.swap(ws_->zero_fire);
+    tev_.swap(ws_->time_events);
+  }
 
   Next after_step(const StepResult& r, bool null_step);
   Next fire_at_step_start(const std::vector<std::size_t>& fire, bool& discarded);
@@ -119,6 +145,7 @@ class Driver {
   bool stop_set_ = false;
   long steps_since_output_ = 0;
   std::string terminal_name_;
+  DriverWorkspace* ws_ = nullptr;
   std::chrono::steady_clock::time_point wall0_ = std::chrono::steady_clock::now();
 };
 
@@ -424,9 +451,9 @@ IntegrationResult Driver::run() {
 
 }  // namespace
 
-IntegrationResult drive(const Problem& p, Stepper& stepper, const Recorder& rec) {
+IntegrationResult drive(const Problem& p, Stepper& stepper, const Recorder& rec, DriverWorkspace* ws) {
   validate_problem(p);
-  Driver d(p, stepper, rec);
+  Driver d(p, stepper, rec, ws);
   return d.run();
 }
 

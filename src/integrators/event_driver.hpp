@@ -25,12 +25,38 @@
 //    OutOfModelRange ends the run as a failure on the latest state reached).
 #pragma once
 
+#include <cstddef>
+#include <vector>
+
 #include "balsim/integrators/ode_system.hpp"
 #include "stepper.hpp"
 
 namespace balsim::detail {
 
-/// Validates p, binds and runs the stepper over p, sending records to rec.
-IntegrationResult drive(const Problem& p, Stepper& stepper, const Recorder& rec);
+/// The driver's work buffers, kept between runs by IntegratorSession so that a run of the same
+/// size reuses their storage (a run starts from the same values either way: each buffer is
+/// re-filled at the start).
+struct DriverWorkspace {
+  struct Item {
+    double t;
+    int order;  ///< ties: 0 sample, 1 state event, 2 time event
+    std::size_t index;
+  };
+  struct Crossing {
+    std::size_t i;
+    double t;
+  };
+  std::vector<double> y_good, g_lo, g_hi, fired_t, y_ev, tau;
+  std::vector<char> zero;
+  std::vector<int> roots;
+  std::vector<Crossing> crossings;
+  std::vector<Item> items;
+  std::vector<std::size_t> pending_time, zero_fire;
+  std::vector<const TimeEvent*> time_events;
+};
+
+/// Validates p, binds and runs the stepper over p, sending records to rec; `ws` (optional)
+/// lends its buffers to the run.
+IntegrationResult drive(const Problem& p, Stepper& stepper, const Recorder& rec, DriverWorkspace* ws = nullptr);
 
 }  // namespace balsim::detail

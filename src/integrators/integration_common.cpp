@@ -6,6 +6,9 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <utility>
+
+#include "balsim/error.hpp"
 
 namespace balsim::detail {
 
@@ -38,13 +41,47 @@ void validate_problem(const Problem& p) {
       throw std::invalid_argument("integrator: time event '" + e.name + "' at non-finite t");
 }
 
+void absolute_tolerance(const Problem& p, double atol, const std::optional<AbsTolGroups>& groups,
+                        AbsTolerance& out) {
+  out.per_component.clear();
+  out.uniform = atol;
+  if (!groups) return;
+  if (groups->is_uniform()) {
+    out.uniform = groups->position_m;
+    return;
+  }
+  if (p.state_groups.size() != p.y0.size())
+    throw std::invalid_argument("integrator: per-group absolute tolerances need Problem::state_groups");
+  out.per_component.resize(p.y0.size());
+  for (std::size_t i = 0; i < p.y0.size(); ++i) out.per_component[i] = groups->of(p.state_groups[i]);
+}
+
+void validate_atol_groups(const std::optional<AbsTolGroups>& g, const char* prefix) {
+  if (!g) return;
+  const std::pair<const char*, double> all[] = {{"position_m", g->position_m},
+                                                {"velocity_mps", g->velocity_mps},
+                                                {"rate_radps", g->rate_radps},
+                                                {"attitude", g->attitude},
+                                                {"propellant_kg", g->propellant_kg}};
+  for (const auto& [name, v] : all)
+    if (!(v >= 0.0) || !std::isfinite(v))
+      throw InputError(std::string(prefix) + ".atol." + name, "must be finite and >= 0");
+}
+
 std::vector<const TimeEvent*> sorted_time_events(const Problem& p) {
   std::vector<const TimeEvent*> out;
+  sorted_time_events(p, out);
+  return out;
+}
+
+void sorted_time_events(const Problem& p, std::vector<const TimeEvent*>& out) {
+  out.clear();
   for (const auto& e : p.time_events)
     if (e.t >= p.t0 && e.t <= p.t_end) out.push_back(&e);
-  std::stable_sort(out.begin(), out.end(),
-                   [](const TimeEvent* a, const TimeEvent* b) { return a->t < b->t; });
-  return out;
+  // Insertion sort: stable (input order kept for ties) and free of temporary buffers; the
+  // lists are short (ignitions, burnouts and thrust-table breakpoints).
+  for (std::size_t i = 1; i < out.size(); ++i)
+    for (std::size_t j = i; j > 0 && out[j]->t < out[j - 1]->t; --j) std::swap(out[j], out[j - 1]);
 }
 
 double same_time_tolerance(double a, double b) noexcept {

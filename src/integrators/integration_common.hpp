@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <limits>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -17,8 +18,22 @@ namespace balsim::detail {
 /// non-finite or reversed times, negative sample_dt, an event without g).
 void validate_problem(const Problem& p);
 
+/// The absolute tolerances of a run: `uniform` when one number serves every component (no
+/// groups, or groups that are all equal: then exactly that value), else one per component in
+/// `per_component` from Problem::state_groups (std::invalid_argument if the problem has none).
+struct AbsTolerance {
+  double uniform = 0.0;
+  std::vector<double> per_component;  ///< empty → uniform
+};
+void absolute_tolerance(const Problem& p, double atol, const std::optional<AbsTolGroups>& groups,
+                        AbsTolerance& out);
+/// InputError (key `<prefix>.atol.<group>`) unless every group's atol is finite and >= 0.
+void validate_atol_groups(const std::optional<AbsTolGroups>& groups, const char* prefix);
+
 /// Time events with t0 <= t <= t_end, stably sorted by time (input order kept for ties).
 std::vector<const TimeEvent*> sorted_time_events(const Problem& p);
+/// The same into `out` (its storage reused).
+void sorted_time_events(const Problem& p, std::vector<const TimeEvent*>& out);
 
 /// Two times closer than this are the same instant (a few ulps of the larger one).
 double same_time_tolerance(double a, double b) noexcept;

@@ -2,6 +2,11 @@
 
 #include <stdexcept>
 
+#include "balsim/integrators/session.hpp"
+#include "event_driver.hpp"
+#include "integration_common.hpp"
+#include "steppers.hpp"
+
 #include "balsim/integrators/cvode_integrator.hpp"
 #include "balsim/integrators/erk_integrator.hpp"
 #include "balsim/integrators/rk4_integrator.hpp"
@@ -45,6 +50,51 @@ IntegrationResult integrate(const Problem& p, const IntegratorSettings& s, const
     case IntegratorKind::Legacy: break;
   }
   throw std::invalid_argument("integrate: the legacy loop flies a SixDof (integrate_legacy), not a Problem");
+}
+
+struct IntegratorSession::Impl {
+  std::unique_ptr<detail::Stepper> stepper;
+  IntegratorSettings settings;  ///< those `stepper` was made with
+  detail::DriverWorkspace workspace;
+  long created = 0;
+};
+
+namespace {
+bool same_settings(const IntegratorSettings& a, const IntegratorSettings& b) {
+  if (a.kind != b.kind) return false;
+  switch (a.kind) {
+    case IntegratorKind::Cvode: return a.cvode == b.cvode;
+    case IntegratorKind::Erk: return a.erk == b.erk;
+    case IntegratorKind::Rk4: return a.rk4 == b.rk4;
+    case IntegratorKind::Legacy: break;
+  }
+  return false;
+}
+}  // namespace
+
+IntegratorSession::IntegratorSession() : impl_(std::make_unique<Impl>()) {}
+IntegratorSession::~IntegratorSession() = default;
+IntegratorSession::IntegratorSession(IntegratorSession&&) noexcept = default;
+IntegratorSession& IntegratorSession::operator=(IntegratorSession&&) noexcept = default;
+
+long IntegratorSession::steppers_created() const noexcept { return impl_->created; }
+
+IntegrationResult IntegratorSession::integrate(const Problem& p, const IntegratorSettings& s, const Recorder& rec) {
+  detail::validate_problem(p);
+  Impl& m = *impl_;
+  if (!m.stepper || !same_settings(m.settings, s)) {
+    m.stepper.reset();
+    switch (s.kind) {
+      case IntegratorKind::Cvode: m.stepper = detail::make_cvode_stepper(s.cvode); break;
+      case IntegratorKind::Erk: m.stepper = detail::make_erk_stepper(s.erk); break;
+      case IntegratorKind::Rk4: m.stepper = detail::make_rk4_stepper(s.rk4); break;
+      case IntegratorKind::Legacy:
+        throw std::invalid_argument("IntegratorSession: the legacy loop flies a SixDof, not a Problem");
+    }
+    m.settings = s;
+    ++m.created;
+  }
+  return detail::drive(p, *m.stepper, rec, &m.workspace);
 }
 
 }  // namespace balsim

@@ -24,6 +24,7 @@
 #include "balsim/error.hpp"
 #include "integration_common.hpp"
 #include "event_driver.hpp"
+#include "steppers.hpp"
 
 namespace balsim {
 
@@ -111,6 +112,11 @@ void validate_rk4_settings(const Rk4Settings& s) {
     throw InputError("rk4.dt_burn", "must be a finite step > 0");
   if (!(s.dt_coast > 0.0) || !std::isfinite(s.dt_coast))
     throw InputError("rk4.dt_coast", "must be a finite step > 0");
+}
+
+std::unique_ptr<detail::Stepper> detail::make_rk4_stepper(const Rk4Settings& s) {
+  validate_rk4_settings(s);
+  return std::make_unique<Rk4Stepper>(s);
 }
 
 IntegrationResult integrate_rk4(const Problem& p, const Rk4Settings& s, const Recorder& rec) {

@@ -32,9 +32,34 @@ Cylindrical read_point(MapReader& parent, const std::string& key) {
 
 namespace {
 
+/// `simulation.rtol` and `simulation.atol` (a number for every group, or a map by group).
+void read_tolerances(MapReader& m, SimulationSpec& s) {
+  const std::string range_r = "a relative tolerance > 0 and <= " + message_number(kMaxRtol);
+  const std::string range_a = "an absolute tolerance > 0 and <= " + message_number(kMaxAtol) + " (SI units)";
+  const auto tol = [](MapReader& r, const std::string& key, double hi, const std::string& what, double dflt) {
+    const double x = r.number(key, dflt, what);
+    if (!(x > 0.0 && x <= hi)) r.fail(key, "got " + message_number(x) + "; expected " + what);
+    return x;
+  };
+  if (m.has("rtol")) s.rtol = tol(m, "rtol", kMaxRtol, range_r, 0.0);
+  if (!m.has("atol")) return;
+  if (!m.value("atol").IsMap()) {
+    s.atol = AbsTolGroups::uniform(tol(m, "atol", kMaxAtol, range_a, 0.0));
+    return;
+  }
+  auto a = m.map("atol", {"position_m", "velocity_mps", "rate_radps", "attitude", "propellant_kg"}, true);
+  AbsTolGroups g;  // groups not given keep the integrators' default
+  g.position_m = tol(*a, "position_m", kMaxAtol, range_a, g.position_m);
+  g.velocity_mps = tol(*a, "velocity_mps", kMaxAtol, range_a, g.velocity_mps);
+  g.rate_radps = tol(*a, "rate_radps", kMaxAtol, range_a, g.rate_radps);
+  g.attitude = tol(*a, "attitude", kMaxAtol, range_a, g.attitude);
+  g.propellant_kg = tol(*a, "propellant_kg", kMaxAtol, range_a, g.propellant_kg);
+  s.atol = g;
+}
+
 void read_simulation(MapReader& top, SimulationSpec& s) {
   auto m = top.map("simulation", {"formulation", "attitude", "t_stop_s", "alt_stop_m",
-                                  "sample_dt_s", "dt_burn_s", "dt_coast_s"}, false);
+                                  "sample_dt_s", "dt_burn_s", "dt_coast_s", "rtol", "atol"}, false);
   if (!m) return;
   s.formulation = static_cast<Formulation>(
       m->choice("formulation", {"general", "axisymmetric", "nonrolling"}, 0));
@@ -44,6 +69,7 @@ void read_simulation(MapReader& top, SimulationSpec& s) {
   s.sample_dt_s = m->number("sample_dt_s", s.sample_dt_s, "an output interval [s]");
   s.dt_burn_s = m->number("dt_burn_s", s.dt_burn_s, "a step [s]");
   s.dt_coast_s = m->number("dt_coast_s", s.dt_coast_s, "a step [s]");
+  read_tolerances(*m, s);
 }
 
 void read_launch(MapReader& top, LaunchSpec& l) {

@@ -110,6 +110,15 @@ void write_vehicle_yaml(const Vehicle& v, std::ostream& out, const std::string& 
   w.num(2, "sample_dt_s", v.sim.sample_dt_s);
   w.num(2, "dt_burn_s", v.sim.dt_burn_s);
   w.num(2, "dt_coast_s", v.sim.dt_coast_s);
+  if (v.sim.rtol) w.num(2, "rtol", *v.sim.rtol);
+  if (v.sim.atol) {
+    w.line(2, "atol", "");
+    w.num(4, "position_m", v.sim.atol->position_m);
+    w.num(4, "velocity_mps", v.sim.atol->velocity_mps);
+    w.num(4, "rate_radps", v.sim.atol->rate_radps);
+    w.num(4, "attitude", v.sim.atol->attitude);
+    w.num(4, "propellant_kg", v.sim.atol->propellant_kg);
+  }
 
   const LaunchSpec& l = v.launch;
   w.section("launch");

@@ -100,6 +100,8 @@ ErrorEstimatePlan plan_error_estimate(const SixDof& sys, const RunOptions& opt) 
       const double f = std::min(kCheckRtolFactor, rtol / kMinCheckRtol);
       (erk ? p.check.erk.rtol : p.check.cvode.rtol) = rtol / f;
       (erk ? p.check.erk.atol : p.check.cvode.atol) = atol / f;
+      auto& groups = erk ? p.check.erk.atol_groups : p.check.cvode.atol_groups;
+      if (groups) groups = groups->scaled(1.0 / f);  // every group tightened alike
       p.factor = 1.0;
       p.method = erk ? "erk_tolerance_over_100" : "cvode_tolerance_over_100";
       p.description = fmt::format("{} rerun at rtol {:g}, atol {:g}{}", erk ? "ERK" : "CVODE", rtol / f, atol / f,

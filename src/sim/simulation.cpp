@@ -9,6 +9,7 @@
 
 #include "balsim/error.hpp"
 #include "balsim/integrators/integrator.hpp"
+#include "balsim/integrators/session.hpp"
 #include "balsim/legacy/legacy_loop.hpp"
 
 namespace balsim {
@@ -150,6 +151,7 @@ Problem make_problem(const SixDof& sys, double sample_dt) {
   p.sample_dt = sample_dt > 0.0 ? sample_dt : v.sim.sample_dt_s;
   p.burning = [&prop](double t) { return prop.burning(t); };
   p.state_names = S.names();
+  p.state_groups = S.groups();
 
   // Named known-time events first; then every other discontinuity as a silent breakpoint.
   std::vector<double> named;
@@ -200,7 +202,7 @@ Problem make_problem(const SixDof& sys, double sample_dt) {
   return p;
 }
 
-FlightResult simulate(const SixDof& sys, const RunOptions& opt) {
+FlightResult simulate(const SixDof& sys, const RunOptions& opt, IntegratorSession* session) {
   const Vehicle& v = sys.vehicle();
   FlightResult res;
   res.warnings = sys.propulsion().warnings();
@@ -294,7 +296,7 @@ FlightResult simulate(const SixDof& sys, const RunOptions& opt) {
       if (is.rk4.dt_burn <= 0.0) is.rk4.dt_burn = v.sim.dt_burn_s;
       if (is.rk4.dt_coast <= 0.0) is.rk4.dt_coast = v.sim.dt_coast_s;
       try {
-        res.integration = integrate(p, is, rec);
+        res.integration = session ? session->integrate(p, is, rec) : integrate(p, is, rec);
       } catch (const OutOfModelRange& e) {
         if (integrator_info(opt.integrator).adaptive) throw;
         step_failed(integrator_name(opt.integrator), e);

@@ -35,7 +35,7 @@ Outcome FlightEngine::fly(const Vehicle& v) const {
   o.burnout_speed_mps.assign(v.stages.size(), std::numeric_limits<double>::quiet_NaN());
   try {
     const SixDof sys(v);
-    const FlightResult r = simulate(sys, opt_);
+    const FlightResult r = simulate(sys, opt_, &session_);
     const FlightSummary& s = r.summary;
     o.status = s.status;
     o.reason = s.status == "ok" ? "" : s.status == "time_limit" ? "the time limit ended the flight before impact"

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "balsim/integrators/settings.hpp"
 #include "balsim/model/vehicle.hpp"
 
 namespace balsim {
@@ -44,6 +45,19 @@ struct StateLayout {
     L.n_stages = n_stages;
     L.size = next + n_stages;
     return L;
+  }
+
+  /// The tolerance group of each component (integrators/settings.hpp): the roll angle and
+  /// Euler angles are attitude, like the quaternion.
+  std::vector<StateGroup> groups() const {
+    std::vector<StateGroup> g(size, StateGroup::Attitude);
+    for (int i = 0; i < 3; ++i) {
+      g[r_I + i] = StateGroup::Position;
+      g[v_B + i] = StateGroup::Velocity;
+      g[w_B + i] = StateGroup::Rate;
+    }
+    for (std::size_t i = 0; i < n_stages; ++i) g[m_prop + i] = StateGroup::Propellant;
+    return g;
   }
 
   /// Component names with units, for diagnostics (solver failure reports).

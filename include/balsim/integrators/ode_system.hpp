@@ -24,6 +24,8 @@
 #include <string>
 #include <vector>
 
+#include "balsim/integrators/settings.hpp"
+
 namespace balsim {
 
 using ConstVec = std::span<const double>;
@@ -101,6 +103,9 @@ struct Problem {
   /// Optional names of the state components (failure messages name the components with the
   /// largest weighted local errors); empty → y[i].
   std::vector<std::string> state_names;
+  /// Optional physical group of each state component (size y0.size()), for per-group absolute
+  /// tolerances (CvodeSettings::atol_groups); empty → only a uniform atol can be used.
+  std::vector<StateGroup> state_groups;
 };
 
 /// All state-event values at (t, y; branch): Problem::g_all if set, else each g in turn.

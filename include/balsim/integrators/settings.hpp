@@ -1,9 +1,44 @@
 // balsim — integrator settings: plain structs with defaults (no SUNDIALS types here).
 #pragma once
 
+#include <optional>
 #include <string>
 
 namespace balsim {
+
+/// The physical groups of a state vector, for per-component absolute tolerances
+/// (dynamics/state_layout.hpp assigns them; docs/integrators.md, "Tolerances").
+enum class StateGroup : unsigned char { Position, Velocity, Rate, Attitude, Propellant };
+
+/// An absolute tolerance per state group, each in its group's SI unit. The error weight of
+/// component i is 1/(rtol·|y_i| + atol_g(i)) (CVODE/ARKODE's), so atol_g is the size below
+/// which a component of group g is controlled absolutely rather than relatively.
+struct AbsTolGroups {
+  double position_m = 1e-8;     ///< r_I [m]
+  double velocity_mps = 1e-8;   ///< v_B [m/s]
+  double rate_radps = 1e-8;     ///< ω_B [rad/s]
+  double attitude = 1e-8;       ///< quaternion [-] or Euler / roll angles [rad]
+  double propellant_kg = 1e-8;  ///< m_prop [kg]
+  static constexpr AbsTolGroups uniform(double a) noexcept { return {a, a, a, a, a}; }
+  constexpr double of(StateGroup g) const noexcept {
+    switch (g) {
+      case StateGroup::Position: return position_m;
+      case StateGroup::Velocity: return velocity_mps;
+      case StateGroup::Rate: return rate_radps;
+      case StateGroup::Attitude: return attitude;
+      case StateGroup::Propellant: return propellant_kg;
+    }
+    return attitude;
+  }
+  constexpr AbsTolGroups scaled(double f) const noexcept {
+    return {position_m * f, velocity_mps * f, rate_radps * f, attitude * f, propellant_kg * f};
+  }
+  constexpr bool is_uniform() const noexcept {
+    return position_m == velocity_mps && position_m == rate_radps && position_m == attitude &&
+           position_m == propellant_kg;
+  }
+  bool operator==(const AbsTolGroups&) const = default;
+};
 
 /// The integrators; chosen by name through integrators/integrator.hpp.
 enum class IntegratorKind { Cvode, Rk4, Legacy, Erk };
@@ -13,6 +48,9 @@ struct CvodeSettings {
   Method method = Method::Adams;  ///< Adams + fixed-point iteration; BDF + dense linear solver
   double rtol = 1e-10;            ///< keeps position error ~1 mm on robot9 (see README)
   double atol = 1e-8;             ///< absolute tolerance, every component (SI units)
+  /// Set → one absolute tolerance per state group (Problem::state_groups), replacing `atol`.
+  /// Groups that are all equal are `atol` exactly (CVodeSStolerances: the same bits).
+  std::optional<AbsTolGroups> atol_groups;
   long max_steps = 2000000;       ///< most steps between two outputs (samples, events, restarts): CVODE's mxstep
   double h_init = 0.0;            ///< 0 → CVODE's own estimate
   double h_max = 0.0;             ///< 0 → unlimited
@@ -21,6 +59,7 @@ struct CvodeSettings {
   /// (src/integrators/fast_nvector.hpp). Results are bit-identical either way; this exists
   /// for that test and for benchmarks.
   bool stock_vector_kernels = false;
+  bool operator==(const CvodeSettings&) const = default;
 };
 
 /// SUNDIALS ARKODE ERKStep: an explicit embedded Runge–Kutta pair with error control
@@ -32,10 +71,12 @@ struct ErkSettings {
   std::string table = "dormand-prince-7-4-5";
   double rtol = 1e-10;       ///< relative tolerance
   double atol = 1e-8;        ///< absolute tolerance, every component (SI units)
+  std::optional<AbsTolGroups> atol_groups;  ///< as CvodeSettings::atol_groups
   long max_steps = 2000000;  ///< most steps between two outputs
   double h_init = 0.0;       ///< 0 → ARKODE's own estimate
   double h_max = 0.0;        ///< 0 → unlimited
   bool stock_vector_kernels = false;  ///< as CvodeSettings::stock_vector_kernels
+  bool operator==(const ErkSettings&) const = default;
 };
 
 struct Rk4Settings {
@@ -44,6 +85,7 @@ struct Rk4Settings {
   /// Shorten steps so that they end exactly on each known-time discontinuity
   /// (and evaluate one-sided). Off → steps straddle them, as BALSIM did.
   bool align = true;
+  bool operator==(const Rk4Settings&) const = default;
 };
 
 /// The 1983 main loop (legacy/legacy_loop.hpp, docs/legacy.md). Fields ≤ 0 take the

@@ -14,6 +14,10 @@
 //        (x, r, φ):  y_R = r cos φ,  z_R = r sin φ   (listing statements after label 500).
 #pragma once
 
+#include "balsim/integrators/settings.hpp"
+
+#include <optional>
+
 #include <string>
 #include <vector>
 
@@ -176,6 +180,10 @@ struct SimulationSpec {
   double sample_dt_s = 0.1;       ///< output interval (DELPT)
   double dt_coast_s = 0.01;       ///< DEL1, rk4 step while no motor burns
   double dt_burn_s = 0.002;       ///< DEL2, rk4 step while any motor burns
+  /// `simulation.rtol` / `simulation.atol` (cvode, erk): unset → the integrator's default
+  /// (or the command line's); atol per state group (docs/integrators.md, "Tolerances").
+  std::optional<double> rtol;
+  std::optional<AbsTolGroups> atol;
 };
 
 struct Vehicle {

@@ -116,9 +116,13 @@ struct FlightResult {
 /// Builds the integration problem (exposed for tests, benchmarks and other studies).
 Problem make_problem(const SixDof& sys, double sample_dt);
 
+class IntegratorSession;
+
 /// Runs one flight. Never throws for a solver failure (status "solver_failure", rows kept);
 /// throws InputError for an invalid vehicle and propagates exceptions from the model.
-FlightResult simulate(const SixDof& sys, const RunOptions& opt);
+/// `session` (optional; cvode, erk, rk4): the integrator objects of earlier flights are
+/// re-initialised instead of created (balsim/integrators/session.hpp); same results.
+FlightResult simulate(const SixDof& sys, const RunOptions& opt, IntegratorSession* session = nullptr);
 
 const char* integrator_name(IntegratorKind k);
 

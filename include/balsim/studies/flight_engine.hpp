@@ -1,15 +1,17 @@
 // balsim — one dispersed flight as a study needs it: the outcomes only.
 //
-// A FlightEngine belongs to one thread. Today it builds the SixDof system for each vehicle and
-// calls simulate() with RunOptions::record_rows = false (no trajectory rows: only the start,
-// the events and the end are evaluated); a reusable integrator session can replace it behind
-// this interface without changing any caller.
+// A FlightEngine belongs to one thread. It builds the SixDof system for each vehicle and calls
+// simulate() with RunOptions::record_rows = false (no trajectory rows: only the start, the
+// events and the end are evaluated) on its own IntegratorSession: after the first flight on a
+// thread no SUNDIALS object is created — each flight re-initialises the same ones
+// (balsim/integrators/session.hpp), with results bit-identical to a fresh flight's.
 #pragma once
 
 #include <limits>
 #include <string>
 #include <vector>
 
+#include "balsim/integrators/session.hpp"
 #include "balsim/model/vehicle.hpp"
 #include "balsim/sim/simulation.hpp"
 
@@ -41,12 +43,16 @@ class FlightEngine {
     opt_.record_rows = false;
   }
   /// Flies `v`. Never throws for a bad vehicle or a solver failure: those are outcomes.
+  /// const: the session is a cache of integrator objects that changes no result (one engine
+  /// per thread: fly() is not thread-safe).
   Outcome fly(const Vehicle& v) const;
   const RunOptions& options() const { return opt_; }
+  const IntegratorSession& session() const { return session_; }
 
  private:
   RunOptions opt_;
   double az_;
+  mutable IntegratorSession session_;
 };
 
 }  // namespace balsim::studies
