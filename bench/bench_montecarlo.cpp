@@ -1,6 +1,7 @@
 // balsim — Monte Carlo pipeline benchmark (`balsim montecarlo`, docs/dispersion.md).
 //
-//   mc/<vehicle>/rtol:<r>/threads:<T>   the whole per-sample pipeline of the runner
+//   mc/<vehicle>/<settings>/threads:<T>   (settings: "default" = the study default, ERK Cash–Karp
+//       at --accuracy dispersion; "cvode-rtol:1e-8" = the former default) the whole per-sample pipeline of the runner
 //       (draw_sample → apply_draw → SixDof → simulate without rows → samples.csv line) for
 //       samples 0…N−1 of seed 1 on T threads (run_indices); items_per_second = samples/s
 //       (wall clock: real time, since the work is on worker threads).
@@ -8,10 +9,12 @@
 //       time mpirun -np 2 --allow-run-as-root build/balsim montecarlo vehicles/robot9_dispersion.yaml \
 //            -n 400 --threads 1 --no-plots -q --output-dir /tmp/mpi
 //
-//   bench_montecarlo --impact-error[=N]   the impact-point error of the study settings: for the
-//       nominal and the first N (default 20) samples of vehicles/robot9_dispersion.yaml (seed 1),
-//       |impact(rtol) − impact(rtol 1e-12, atol 1e-10)| for (rtol, atol) pairs from 1e-6 to 1e-9:
-//       the largest and the mean over the samples [m], and the mean CPU time per flight [ms].
+//   bench_montecarlo --impact-error[=N]   the impact-point error of study settings: for the
+//       nominal and the first N (default 200) samples of vehicles/robot9_dispersion.yaml (seed 1),
+//       |impact − impact(CVODE rtol 1e-12, atol 1e-12)|: the largest, the 99th percentile and the
+//       mean over the samples [m], and the mean CPU time per flight [ms] — for the study default
+//       (ERK Cash–Karp 5(4) at --accuracy dispersion), ERK Dormand–Prince 5(4) at the same
+//       preset, CVODE at the preset, and the former default (CVODE rtol 1e-8, atol 1e-6).
 #include <benchmark/benchmark.h>
 
 #include <time.h>
@@ -22,6 +25,9 @@
 #include <cstring>
 #include <string>
 
+#include <algorithm>
+
+#include "balsim/integrators/accuracy.hpp"
 #include "balsim/io/dispersion_yaml.hpp"
 #include "balsim/io/vehicle_yaml.hpp"
 #include "balsim/studies/montecarlo.hpp"
@@ -31,14 +37,27 @@ using namespace balsim::studies;
 
 namespace {
 
+/// The study default (src/cli/study_common.cpp): ERK Cash–Karp 5(4) at the dispersion preset.
+RunOptions study_default() {
+  RunOptions o;
+  o.integrator = IntegratorKind::Erk;
+  apply_accuracy(*accuracy_preset("dispersion"), o.cvode, o.erk);
+  o.erk.table = "cash-karp-6-4-5";
+  return o;
+}
+
 Study make_study(const std::string& name, double rtol) {
   const std::string path = std::string(BALSIM_SOURCE_DIR) + "/vehicles/" + name + "_dispersion.yaml";
   Study s;
   s.nominal = load_vehicle_file(path).vehicle;
   s.spec = parse_dispersions(read_text_file(path), path, s.nominal);
   s.formulation_note = resolve_formulation(s.nominal, s.spec);
-  s.run.cvode.rtol = rtol;
-  s.run.cvode.atol = rtol / 100.0;
+  if (rtol > 0.0) {
+    s.run.cvode.rtol = rtol;
+    s.run.cvode.atol = rtol / 100.0;
+  } else {
+    s.run = study_default();  // rtol 0: the study default
+  }
   s.seed = 1;
   return s;
 }
@@ -46,7 +65,7 @@ Study make_study(const std::string& name, double rtol) {
 void BM_mc(benchmark::State& state, const std::string& name, double rtol) {
   const Study s = make_study(name, rtol);
   const auto threads = static_cast<int>(state.range(0));
-  const std::size_t n = 24;
+  const std::size_t n = 200;
   std::vector<std::uint64_t> idx(n);
   for (std::size_t i = 0; i < n; ++i) idx[i] = i;
   std::size_t lines = 0;
@@ -68,30 +87,42 @@ double thread_cpu_s() {
 }
 
 int impact_error(int n) {
-  const Study ref = make_study("robot9", 1e-12);
-  std::printf("robot9_dispersion, seed 1, nominal + samples 0..%d; reference rtol 1e-12 atol 1e-10\n", n - 1);
-  std::printf("%8s %8s %14s %14s %14s\n", "rtol", "atol", "max err [m]", "mean err [m]", "CPU ms/flight");
+  Study ref = make_study("robot9", 1e-12);
+  ref.run.cvode.atol = 1e-12;
+  std::printf("robot9_dispersion, seed 1, nominal + samples 0..%d; reference CVODE rtol 1e-12 atol 1e-12\n", n - 1);
+  std::printf("%-44s %10s %10s %10s %10s\n", "settings", "max [m]", "p99 [m]", "mean [m]", "CPU ms");
   std::vector<Vehicle> vs = {ref.nominal};
   for (int i = 0; i < n; ++i) vs.push_back(apply_draw(ref.spec, ref.nominal, draw_sample(ref.spec, ref.nominal, 1, i)));
   const FlightEngine re(ref.run, ref.nominal.launch.psi0_rad);
   std::vector<Outcome> truth;
   for (const auto& v : vs) truth.push_back(re.fly(v));
-  for (const auto& [rtol, atol] : std::vector<std::pair<double, double>>{
-           {1e-6, 1e-4}, {1e-6, 1e-8}, {1e-7, 1e-5}, {1e-8, 1e-6}, {1e-8, 1e-10}, {1e-9, 1e-11}}) {
-    RunOptions o = ref.run;
-    o.cvode.rtol = rtol;
-    o.cvode.atol = atol;
+  RunOptions dp = study_default();
+  dp.erk.table = "dormand-prince-7-4-5";
+  RunOptions cv = study_default();
+  cv.integrator = IntegratorKind::Cvode;
+  RunOptions old;
+  old.cvode.rtol = 1e-8;
+  old.cvode.atol = 1e-6;
+  for (const auto& [label, o] : std::vector<std::pair<std::string, RunOptions>>{
+           {"erk cash-karp, --accuracy dispersion (default)", study_default()},
+           {"erk dormand-prince, --accuracy dispersion", dp},
+           {"cvode, --accuracy dispersion", cv},
+           {"cvode rtol 1e-8 atol 1e-6 (former default)", old}}) {
     const FlightEngine e(o, ref.nominal.launch.psi0_rad);
-    double mx = 0.0, sum = 0.0;
+    std::vector<double> err;
     const double t0 = thread_cpu_s();
     for (std::size_t k = 0; k < vs.size(); ++k) {
       const Outcome a = e.fly(vs[k]);
-      const double err = std::hypot(a.impact_x_m - truth[k].impact_x_m, a.impact_y_m - truth[k].impact_y_m);
-      mx = std::max(mx, err);
-      sum += err;
+      if (!a.ok() || !truth[k].ok()) continue;
+      err.push_back(std::hypot(a.impact_x_m - truth[k].impact_x_m, a.impact_y_m - truth[k].impact_y_m));
     }
     const double ms = 1e3 * (thread_cpu_s() - t0) / static_cast<double>(vs.size());
-    std::printf("%8.0e %8.0e %14.4g %14.4g %14.2f\n", rtol, atol, mx, sum / static_cast<double>(vs.size()), ms);
+    std::sort(err.begin(), err.end());
+    double sum = 0.0;
+    for (double x : err) sum += x;
+    const double p99 = err[static_cast<std::size_t>(std::ceil(0.99 * static_cast<double>(err.size()))) - 1];
+    std::printf("%-44s %10.4g %10.4g %10.4g %10.2f   (%zu ok)\n", label.c_str(), err.back(), p99,
+                sum / static_cast<double>(err.size()), ms, err.size());
   }
   return 0;
 }
@@ -101,10 +132,10 @@ int impact_error(int n) {
 int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i)
     if (std::strncmp(argv[i], "--impact-error", 14) == 0)
-      return impact_error(argv[i][14] == '=' ? std::atoi(argv[i] + 15) : 20);
+      return impact_error(argv[i][14] == '=' ? std::atoi(argv[i] + 15) : 200);
   for (const char* v : {"robot9", "mk66"})
-    for (double rtol : {1e-8, 1e-6})
-      benchmark::RegisterBenchmark(("mc/" + std::string(v) + "/rtol:" + (rtol == 1e-8 ? "1e-8" : "1e-6")).c_str(),
+    for (double rtol : {0.0, 1e-8})
+      benchmark::RegisterBenchmark(("mc/" + std::string(v) + "/" + (rtol == 0.0 ? "default" : "cvode-rtol:1e-8")).c_str(),
                                    [v, rtol](benchmark::State& st) { BM_mc(st, v, rtol); })
           ->Arg(1)
           ->Arg(2)

@@ -42,21 +42,17 @@ int cmd_envelope(const EnvArgs& a) {
   const Vehicle v = parse_vehicle_file(text, a.in.vehicle, fs::path(a.in.vehicle).parent_path().string()).vehicle;
   if (!(a.opt.elevation_lo_deg < a.opt.elevation_hi_deg && a.opt.elevation_lo_deg > 0 && a.opt.elevation_hi_deg < 90))
     throw InputError("--elevation-range", "expected 0 < low < high < 90 deg");
-  RunOptions run;
-  run.integrator = a.in.integrator == "rk4" ? IntegratorKind::Rk4 : IntegratorKind::Cvode;
-  run.cvode.rtol = a.in.rtol.value_or(1e-8);
-  run.cvode.atol = a.in.atol.value_or(1e-6);
-  if (a.in.dt_burn) run.rk4.dt_burn = *a.in.dt_burn;
-  if (a.in.dt_coast) run.rk4.dt_coast = *a.in.dt_coast;
+  const RunOptions run = study_run_options(a.in);
   const FlightEngine engine(run, v.launch.psi0_rad);
   const Envelope env = find_envelope(v, engine, a.opt);
   const fs::path dir = a.output_dir.empty() ? fs::path("out") / (fs::path(a.in.vehicle).stem().string() + "_envelope")
                                             : fs::path(a.output_dir);
   nlohmann::json j;
   j["vehicle"] = a.in.vehicle;
-  j["settings"] = {{"integrator", a.in.integrator}, {"rtol", run.cvode.rtol}, {"atol", run.cvode.atol},
-                   {"elevation_range_deg", {a.opt.elevation_lo_deg, a.opt.elevation_hi_deg}},
-                   {"tolerance_deg", a.opt.tolerance_deg}, {"flights", env.flights}};
+  j["settings"] = study_settings_json(a.in, run);
+  j["settings"]["elevation_range_deg"] = {a.opt.elevation_lo_deg, a.opt.elevation_hi_deg};
+  j["settings"]["tolerance_deg"] = a.opt.tolerance_deg;
+  j["settings"]["flights"] = env.flights;
   j["nominal"] = case_json(env.nominal);
   j["max_range"] = case_json(env.max_range);
   j["max_range"]["elevation_bracket_deg"] = {env.bracket_lo_deg, env.bracket_hi_deg};

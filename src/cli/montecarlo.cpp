@@ -169,8 +169,7 @@ int cmd_montecarlo(const McArgs& a) {
   const Outcome nominal = engine.fly(st.nominal);
   const SampleTable table = parse_samples(text);
   nlohmann::json stats = study_stats(table, st, nominal, a.confidence);
-  stats["settings"] = {{"integrator", a.in.integrator}, {"rtol", st.run.cvode.rtol}, {"atol", st.run.cvode.atol},
-                       };  // no thread or rank count: the files do not depend on them
+  stats["settings"] = study_settings_json(a.in, st.run);  // no thread or rank count: the files do not depend on them
   if (a.method == "linear") {
     const LinearStudy lin = linear_study(st, engine);
     nlohmann::json lj = linear_json(lin, stats);

@@ -6,6 +6,8 @@
 
 #include "balsim/cli/commands.hpp"
 #include "balsim/error.hpp"
+#include "balsim/integrators/accuracy.hpp"
+#include "balsim/integrators/erk_integrator.hpp"
 #include "balsim/io/dispersion_yaml.hpp"
 #include "balsim/io/vehicle_yaml.hpp"
 
@@ -16,10 +18,17 @@ namespace fs = std::filesystem;
 void add_study_options(CLI::App& cmd, StudyInput& in) {
   cmd.add_option("vehicle", in.vehicle, "Vehicle file (.yaml), normally with a `dispersions:` section")->required();
   cmd.add_option("--dispersions", in.dispersions, "a YAML file whose `dispersions:` section is used instead");
-  cmd.add_option("--integrator", in.integrator, "cvode (default) | rk4")->check(CLI::IsMember({"cvode", "rk4"}));
-  cmd.add_option("--rtol", in.rtol, "CVODE relative tolerance (default 1e-8: impact error < 1 m, docs/dispersion.md)")
+  cmd.add_option("--integrator", in.integrator, "erk (default) | cvode | rk4")
+      ->check(CLI::IsMember({"erk", "cvode", "rk4"}));
+  cmd.add_option("--accuracy", in.accuracy,
+                 "cvode/erk tolerance preset (default dispersion: impact error <= 1 m | reference | extreme; "
+                 "docs/integrators.md)")
+      ->check(CLI::IsMember({"dispersion", "reference", "extreme"}));
+  cmd.add_option("--erk-table", in.erk_table, "erk: the embedded table (default cash-karp-6-4-5, docs/dispersion.md)")
+      ->check(CLI::IsMember(erk_table_names()));
+  cmd.add_option("--rtol", in.rtol, "cvode/erk relative tolerance (overrides --accuracy)")->check(CLI::PositiveNumber);
+  cmd.add_option("--atol", in.atol, "cvode/erk absolute tolerance, SI units, every component (overrides --accuracy)")
       ->check(CLI::PositiveNumber);
-  cmd.add_option("--atol", in.atol, "CVODE absolute tolerance (default 1e-6)")->check(CLI::PositiveNumber);
   cmd.add_option("--dt-burn", in.dt_burn, "rk4 step while a motor burns [s]")->check(CLI::PositiveNumber);
   cmd.add_option("--dt-coast", in.dt_coast, "rk4 step otherwise [s]")->check(CLI::PositiveNumber);
   cmd.add_flag("--no-plots", in.no_plots, "do not run the plot script");
@@ -38,17 +47,49 @@ LoadedStudy load_study(const StudyInput& in) {
   s.nominal = f.vehicle;
   const std::string dtext = in.dispersions.empty() ? text : read_text_file(in.dispersions);
   s.spec = parse_dispersions(dtext, in.dispersions.empty() ? in.vehicle : in.dispersions, s.nominal);
-  s.run.integrator = in.integrator == "rk4" ? IntegratorKind::Rk4 : IntegratorKind::Cvode;
-  // Study defaults (docs/dispersion.md, "Integrator settings"): rtol 1e-8, atol 1e-6 keep the
-  // robot9 and Mk66 impact points within 1 m of rtol 1e-12 (bench/bench_montecarlo.cpp measures it).
-  s.run.cvode.rtol = in.rtol.value_or(1e-8);
-  s.run.cvode.atol = in.atol.value_or(1e-6);
-  if (in.dt_burn) s.run.rk4.dt_burn = *in.dt_burn;
-  if (in.dt_coast) s.run.rk4.dt_coast = *in.dt_coast;
-  s.fingerprint = text + "\n--\n" + dtext + "\n--\n" +
-                  fmt::format("{} rtol={:.17g} atol={:.17g} dt_burn={:.17g} dt_coast={:.17g}", in.integrator,
-                              s.run.cvode.rtol, s.run.cvode.atol, s.run.rk4.dt_burn, s.run.rk4.dt_coast);
+  s.run = study_run_options(in);
+  s.fingerprint = text + "\n--\n" + dtext + "\n--\n" + study_settings_json(in, s.run).dump() +
+                  fmt::format(" dt_burn={:.17g} dt_coast={:.17g}", s.run.rk4.dt_burn, s.run.rk4.dt_coast);
   return s;
+}
+
+RunOptions study_run_options(const StudyInput& in) {
+  // Study defaults (docs/dispersion.md, "Integrator settings"): ERK (Cash–Karp 5(4)) at the
+  // dispersion preset, whose impact error stays below 1 m on every shipped vehicle
+  // (docs/integrators.md) and across dispersed samples (bench/bench_montecarlo --impact-error).
+  RunOptions run;
+  run.integrator = in.integrator == "rk4" ? IntegratorKind::Rk4 : in.integrator == "cvode" ? IntegratorKind::Cvode
+                                                                                          : IntegratorKind::Erk;
+  const AccuracyPreset* a = accuracy_preset(in.accuracy);
+  if (!a) throw InputError("--accuracy", "got '" + in.accuracy + "'; expected " + accuracy_names());
+  apply_accuracy(*a, run.cvode, run.erk);
+  run.erk.table = in.erk_table;
+  if (in.rtol) run.cvode.rtol = run.erk.rtol = *in.rtol;
+  if (in.atol) {
+    run.cvode.atol = run.erk.atol = *in.atol;
+    run.cvode.atol_groups.reset();
+    run.erk.atol_groups.reset();
+  }
+  validate_erk_settings(run.erk);
+  if (in.dt_burn) run.rk4.dt_burn = *in.dt_burn;
+  if (in.dt_coast) run.rk4.dt_coast = *in.dt_coast;
+  return run;
+}
+
+nlohmann::json study_settings_json(const StudyInput& in, const RunOptions& run) {
+  nlohmann::json j = {{"integrator", in.integrator}};
+  if (run.integrator == IntegratorKind::Rk4) return j;
+  const bool erk = run.integrator == IntegratorKind::Erk;
+  const double rtol = erk ? run.erk.rtol : run.cvode.rtol, atol = erk ? run.erk.atol : run.cvode.atol;
+  const auto& g = erk ? run.erk.atol_groups : run.cvode.atol_groups;
+  if (!in.rtol && !in.atol) j["accuracy"] = in.accuracy;
+  if (erk) j["table"] = run.erk.table;
+  j["rtol"] = rtol;
+  j["atol"] = atol;
+  if (g && !g->is_uniform())
+    j["atol_groups"] = {{"position_m", g->position_m}, {"velocity_mps", g->velocity_mps},
+                        {"rate_radps", g->rate_radps}, {"attitude", g->attitude}, {"propellant_kg", g->propellant_kg}};
+  return j;
 }
 
 std::string footprint_script(const StudyInput& in) {

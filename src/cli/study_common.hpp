@@ -3,6 +3,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include <filesystem>
 #include <optional>
@@ -16,7 +17,9 @@ namespace balsim::cli {
 
 struct StudyInput {
   std::string vehicle, dispersions;  ///< paths; dispersions "" → the vehicle file's section
-  std::string integrator = "cvode";
+  std::string integrator = "erk";
+  std::string accuracy = "dispersion";  ///< cvode/erk preset (integrators/accuracy.hpp)
+  std::string erk_table = "cash-karp-6-4-5";
   std::optional<double> rtol, atol, dt_burn, dt_coast;
   std::string python = "/usr/bin/python3", plot_script;
   bool no_plots = false, quiet = false;
@@ -30,6 +33,11 @@ struct LoadedStudy {
   RunOptions run;
   std::string fingerprint;  ///< vehicle text + dispersion text + integrator settings
 };
+/// The integrator settings of every flight of a study (the options over the study defaults).
+RunOptions study_run_options(const StudyInput& in);
+/// Those settings as summary JSON (integrator, accuracy, table, rtol, atol, atol_groups).
+nlohmann::json study_settings_json(const StudyInput& in, const RunOptions& run);
+
 /// Reads and checks everything (InputError → exit 2 before anything is written).
 LoadedStudy load_study(const StudyInput& in);
 
