@@ -15,3 +15,7 @@ target_compile_definitions(bench_montecarlo PRIVATE BALSIM_SOURCE_DIR="${CMAKE_S
 add_executable(bench_accuracy bench_accuracy.cpp)
 target_link_libraries(bench_accuracy PRIVATE balsim_core)
 target_compile_definitions(bench_accuracy PRIVATE BALSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# Is ERK's coast step on robot9 a stability limit? (docs/integrators.md):  build/bench/bench_coast_stability
+add_executable(bench_coast_stability bench_coast_stability.cpp)
+target_link_libraries(bench_coast_stability PRIVATE balsim_core SUNDIALS::arkode Eigen3::Eigen)
+target_compile_definitions(bench_coast_stability PRIVATE BALSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

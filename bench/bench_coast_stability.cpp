@@ -1,0 +1,104 @@
+// balsim — is ERK's step in robot9's coast set by stability rather than accuracy?
+//
+//   bench_coast_stability [table] [rtol]     (default dormand-prince-7-4-5 1e-4, atol rtol × G)
+//
+// At several coast times t: the mean ERK step h over [t − 2.5 s, t + 2.5 s] (steps counted by
+// flying to each end: the flight up to t is deterministic), the Jacobian J = ∂f/∂y of the rhs at
+// the flight's state there (central differences, step 1e-7·max(1, |y_i|)), its eigenvalues λ,
+// and the explicit method's stability function R(z) = 1 + z bᵀ(I − zA)⁻¹𝟙 (A, b from ARKODE's
+// table) at z = hλ. max |R(hλ)| ≈ 1 on the least damped pair means the step sits on the
+// stability boundary: tightening the tolerance cannot lengthen it, loosening cannot either.
+#include <arkode/arkode_butcher_erk.h>
+
+#include <Eigen/Dense>
+
+#include <complex>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "balsim/dynamics/six_dof.hpp"
+#include "balsim/integrators/accuracy.hpp"
+#include "balsim/io/vehicle_yaml.hpp"
+#include "balsim/sim/simulation.hpp"
+
+using namespace balsim;
+
+int main(int argc, char** argv) {
+  const std::string table = argc > 1 ? argv[1] : "dormand-prince-7-4-5";
+  const double rtol = argc > 2 ? std::stod(argv[2]) : 1e-4;
+  Vehicle v = load_vehicle_file(std::string(BALSIM_SOURCE_DIR) + "/vehicles/robot9.yaml").vehicle;
+  RunOptions o;
+  o.integrator = IntegratorKind::Erk;
+  o.erk.table = table;
+  o.erk.rtol = rtol;
+  o.erk.atol_groups = kToleranceGroupSizes.scaled(rtol);
+  o.erk.atol = o.erk.atol_groups->position_m;
+  const auto steps_to = [&](double t_stop, std::vector<double>* y, int* mode) {
+    Vehicle w = v;
+    w.sim.t_stop_s = t_stop;
+    const SixDof sys(w);
+    const FlightResult r = simulate(sys, o);
+    if (y) *y = r.y_final;
+    if (mode) *mode = r.integration.mode_final;
+    return r.integration.stats.steps;
+  };
+  std::string name = "ARKODE_" + table;
+  for (auto& c : name) c = c == '-' ? '_' : static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  ARKodeButcherTable B = ARKodeButcherTable_LoadERKByName(name.c_str());
+  if (!B) {
+    std::fprintf(stderr, "no table %s\n", name.c_str());
+    return 1;
+  }
+  const int s = B->stages;
+  Eigen::MatrixXd A(s, s);
+  Eigen::VectorXd b(s);
+  for (int i = 0; i < s; ++i) {
+    b(i) = B->b[i];
+    for (int j = 0; j < s; ++j) A(i, j) = B->A[i][j];
+  }
+  const auto R = [&](std::complex<double> z) {
+    const Eigen::MatrixXcd M = Eigen::MatrixXcd::Identity(s, s) - z * A.cast<std::complex<double>>();
+    const Eigen::VectorXcd x = M.partialPivLu().solve(Eigen::VectorXcd::Ones(s));
+    return 1.0 + z * (b.cast<std::complex<double>>().dot(x));  // dot conjugates the first: b is real
+  };
+  std::printf("table %s, rtol %g (atol rtol x G)\n", table.c_str(), rtol);
+  std::printf("%6s %10s %24s %10s %10s\n", "t [s]", "h [s]", "lambda of max |R| [1/s]", "|h*lambda|", "|R(h*l)|");
+  const SixDof sys(v);
+  for (double t : {30.0, 45.0, 60.0, 75.0, 90.0, 105.0}) {
+    const long n0 = steps_to(t - 2.5, nullptr, nullptr), n1 = steps_to(t + 2.5, nullptr, nullptr);
+    const double h = 5.0 / static_cast<double>(n1 - n0);
+    std::vector<double> y;
+    int mode = 0;
+    (void)steps_to(t, &y, &mode);
+    const std::size_t n = y.size();
+    Branch br;
+    br.mode = mode;
+    Eigen::MatrixXd J(n, n);
+    std::vector<double> yp(y), ym(y), fp(n), fm(n);
+    for (std::size_t j = 0; j < n; ++j) {
+      const double dj = 1e-7 * std::max(1.0, std::abs(y[j]));
+      yp = y;
+      ym = y;
+      yp[j] += dj;
+      ym[j] -= dj;
+      sys.rhs(t, yp, fp, br);
+      sys.rhs(t, ym, fm, br);
+      for (std::size_t i = 0; i < n; ++i) J(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = (fp[i] - fm[i]) / (2 * dj);
+    }
+    const Eigen::VectorXcd lam = Eigen::EigenSolver<Eigen::MatrixXd>(J).eigenvalues();
+    // The mode closest to (or beyond) the stability boundary: the largest |R(hλ)|.
+    std::complex<double> worst = 0.0, worst_r = 0.0;
+    double worst_abs = 0.0;
+    for (Eigen::Index k = 0; k < lam.size(); ++k)
+      if (std::abs(R(h * lam(k))) > std::abs(worst_r) || k == 0) {
+        worst_abs = std::abs(lam(k));
+        worst = lam(k);
+        worst_r = R(h * lam(k));
+      }
+    std::printf("%6.1f %10.4f %11.4f %+11.4fi %10.3f %10.3f\n", t, h, worst.real(), worst.imag(), h * worst_abs,
+                std::abs(worst_r));
+  }
+  ARKodeButcherTable_Free(B);
+  return 0;
+}
