@@ -8,6 +8,8 @@
 // and the explicit method's stability function R(z) = 1 + z bᵀ(I − zA)⁻¹𝟙 (A, b from ARKODE's
 // table) at z = hλ. max |R(hλ)| ≈ 1 on the least damped pair means the step sits on the
 // stability boundary: tightening the tolerance cannot lengthen it, loosening cannot either.
+#include <cstdio>  // before the ARKODE headers, which use FILE
+
 #include <arkode/arkode_butcher_erk.h>
 
 #include <Eigen/Dense>
