@@ -1,8 +1,9 @@
 // The `--accuracy` presets (balsim/integrators/accuracy.hpp) keep their stated errors on every
 // shipped vehicle, for both adaptive integrators, against a tight reference: CVODE Adams at
-// rtol = atol = 1e-13 on every component. The reference's own error (measured with the same
-// comparison against rtol 1e-14: a few micrometres, docs/integrators.md) is far below the
-// smallest claim (0.05 mm), so a preset that passes here meets its claim up to that amount.
+// rtol = atol = 1e-13 on every component. The reference's own error (its largest position
+// difference from a rerun at rtol = atol = 1e-14 on the output grid: 0.24 / 0.03 / 0.28 µm for
+// robot9 / mk66 / crv7_bats, docs/integrators.md) is far below the smallest claim (0.05 mm), so a
+// preset that passes here meets its claim up to that amount.
 #define BOOST_TEST_MODULE accuracy_presets
 #include <boost/test/unit_test.hpp>
 
