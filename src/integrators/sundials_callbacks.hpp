@@ -54,6 +54,7 @@ struct CallbackData {
     problem = &p;
     n = p.y0.size();
     branch = &b;
+    range_count = 0;  // a reused stepper (IntegratorSession) starts each flight without a cluster
   }
   /// Why a step failed: the solver's message, the last recoverable rhs failure, `local` (the
   /// largest weighted local errors).
