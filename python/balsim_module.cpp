@@ -16,7 +16,13 @@
 #include <pybind11/stl.h>
 
 #include "balsim/balsim.hpp"
+#include "balsim/io/dispersion_yaml.hpp"
 #include "balsim/sim/convergence.hpp"
+#include "balsim/studies/montecarlo.hpp"
+#include "balsim/studies/report.hpp"
+
+#include <filesystem>
+#include <thread>
 
 namespace py = pybind11;
 using balsim::FlyOptions;
@@ -70,6 +76,42 @@ template <class T>
 std::optional<T> opt(const py::object& o) {
   if (o.is_none()) return std::nullopt;
   return o.cast<T>();
+}
+
+/// The `dispersions:` section for balsim.montecarlo(): the file `path` if given; else the
+/// vehicle's own file (exact file:line:column in messages) unless a dispersions key was set;
+/// else the section as the vehicle holds it, written as YAML flow text (JSON is YAML).
+std::pair<std::string, std::string> dispersion_text(const VehicleSpec& v, const std::string& path) {
+  if (!path.empty()) return {balsim::read_text_file(path), path};
+  bool changed = false;
+  for (const auto& k : v.overridden()) changed = changed || k.rfind("dispersions", 0) == 0;
+  std::error_code ec;
+  if (!changed && std::filesystem::is_regular_file(v.source(), ec)) return {balsim::read_text_file(v.source()), v.source()};
+  if (!v.has("dispersions"))
+    throw balsim::InputError(v.source(), 0, 0, "dispersions", "no `dispersions:` section; expected one in the "
+                                                              "vehicle or a file given as dispersions=PATH");
+  return {"dispersions: " + v.get("dispersions").dump() + "\n", v.source()};
+}
+
+/// balsim.montecarlo()'s result: the samples by column (NumPy), status and reason lists, the
+/// statistics (= stats.json) and samples.csv's text.
+py::dict montecarlo_result(const std::string& csv, const nlohmann::json& stats) {
+  const balsim::studies::SampleTable t = balsim::studies::parse_samples(csv);
+  py::dict cols;
+  for (std::size_t c = 0; c < t.columns.size(); ++c) {
+    if (t.columns[c] == "status" || t.columns[c] == "reason") continue;
+    py::array_t<double> a(static_cast<py::ssize_t>(t.values.size()));
+    auto m = a.mutable_unchecked<1>();
+    for (std::size_t i = 0; i < t.values.size(); ++i) m(static_cast<py::ssize_t>(i)) = t.values[i][c];
+    cols[py::str(t.columns[c])] = a;
+  }
+  py::dict r;
+  r["samples"] = cols;
+  r["status"] = py::cast(t.status);
+  r["reason"] = py::cast(t.reason);
+  r["stats"] = to_py(stats);
+  r["samples_csv"] = csv;
+  return r;
 }
 
 }  // namespace
@@ -220,4 +262,42 @@ class SolverFailure(RuntimeError):
       py::arg("methods") = py::none(), py::arg("quick") = false, py::arg("reference_rtol") = 1e-14,
       py::arg("sample_dt") = py::none(),
       "The convergence study of `balsim converge` (same defaults); returns convergence.json as a dict.");
+
+  m.def(
+      "montecarlo",
+      [](const VehicleSpec& v, long samples, std::uint64_t seed, int threads, const std::string& dispersions,
+         const std::string& integrator, const py::object& rtol, const py::object& atol, double confidence) {
+        namespace st = balsim::studies;
+        if (samples <= 0) throw balsim::InputError("samples", "must be > 0 (got " + std::to_string(samples) + ")");
+        if (integrator != "cvode" && integrator != "rk4")
+          throw balsim::InputError("integrator", "got '" + integrator + "'; expected cvode or rk4");
+        if (!(confidence >= 0.5 && confidence <= 0.9999))
+          throw balsim::InputError("confidence", "must be between 0.5 and 0.9999");
+        st::Study s;  // as `balsim montecarlo` builds it (src/cli/montecarlo.cpp)
+        s.nominal = v.vehicle();
+        const auto [text, source] = dispersion_text(v, dispersions);
+        s.spec = balsim::parse_dispersions(text, source, s.nominal);
+        s.run.integrator = integrator == "rk4" ? balsim::IntegratorKind::Rk4 : balsim::IntegratorKind::Cvode;
+        s.run.cvode.rtol = rtol.is_none() ? st::kStudyRtol : rtol.cast<double>();
+        s.run.cvode.atol = atol.is_none() ? st::kStudyAtol : atol.cast<double>();
+        s.seed = seed;
+        s.samples = samples;
+        s.formulation_note = st::resolve_formulation(s.nominal, s.spec);
+        st::check_something_dispersed(s.spec);
+        const int n = threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+        std::string csv;
+        nlohmann::json stats;
+        {
+          py::gil_scoped_release nogil;
+          csv = st::fly_samples(s, n);
+          stats = st::montecarlo_stats(csv, s, confidence, integrator);
+        }
+        return montecarlo_result(csv, stats);
+      },
+      py::arg("vehicle"), py::kw_only(), py::arg("samples"), py::arg("seed") = 1, py::arg("threads") = 0,
+      py::arg("dispersions") = "", py::arg("integrator") = "cvode", py::arg("rtol") = py::none(),
+      py::arg("atol") = py::none(), py::arg("confidence") = 0.95,
+      "The Monte Carlo study of `balsim montecarlo` (same defaults, same samples and statistics, bit for bit) "
+      "in memory: a dict with 'samples' (column name -> NumPy array), 'status', 'reason' (lists), 'stats' "
+      "(= stats.json) and 'samples_csv' (= samples.csv). threads=0: all cores. The GIL is released.");
 }

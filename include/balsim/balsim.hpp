@@ -15,7 +15,7 @@
 // Units: SI inside and in every result (trajectory columns name their unit, angles in the table
 // are degrees as in trajectory.csv); vehicle-file keys carry their unit in the name (…_deg, …_m).
 // Errors: bad input throws balsim::InputError (file, line, column, key path); a solver failure
-// does not throw — Flight::summary["status"] is "solver_failure" with the reason, time and last
+// does not throw — Flight::summary["status"] is "solver_failure" (or "run_limit") with the reason, time and last
 // good state, and the trajectory up to the failure is kept (the CLI's exit status 3).
 // CMake: find_package(balsim CONFIG REQUIRED) and target_link_libraries(app balsim::balsim).
 #pragma once
@@ -93,6 +93,8 @@ struct FlyOptions {
   std::string formulation;           ///< general | axisymmetric | nonrolling
   std::string attitude;              ///< quaternion | euler ("" with legacy: euler, the listing's)
   std::string physics;               ///< balsim | listing1983 (docs/legacy.md §5); "": the vehicle's
+  std::optional<long> step_budget;   ///< most steps of the flight (default: kDefaultStepBudget for cvode/erk)
+  std::optional<long> event_rows;    ///< most event rows of the flight (default kDefaultEventRows)
 };
 
 /// One flight in memory.
@@ -102,7 +104,10 @@ struct Flight {
   nlohmann::json summary;  ///< exactly the content of `balsim run`'s summary.json
   /// One trajectory column by name ("t", "altitude", "mach", …; units: trajectory_columns()).
   std::vector<double> column(const std::string& name) const;
-  bool ok() const { return summary.value("status", "") != "solver_failure"; }
+  bool ok() const {
+    const std::string s = summary.value("status", "");
+    return s != "solver_failure" && s != "run_limit";
+  }
 };
 
 /// The vehicle with the FlyOptions that change it applied (formulation, attitude — Euler angles

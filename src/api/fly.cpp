@@ -60,6 +60,8 @@ RunOptions run_options(const FlyOptions& o, const Vehicle& v) {
     if (x && !(*x > 0.0 && *x <= hi))
       throw InputError(name, "got " + message_number(*x) + "; expected a number > 0 and <= " + message_number(hi));
   if (o.max_steps && *o.max_steps <= 0) throw InputError("max_steps", "must be > 0");
+  if (o.step_budget && *o.step_budget <= 0) throw InputError("step_budget", "must be > 0");
+  if (o.event_rows && *o.event_rows <= 0) throw InputError("event_rows", "must be > 0");
   RunOptions opt;
   opt.integrator = *kind;
   opt.legacy.dt_burn = v.sim.dt_burn_s;  // legacy: DEL2, DEL1, DELPT of the vehicle (after overrides)
@@ -78,6 +80,8 @@ RunOptions run_options(const FlyOptions& o, const Vehicle& v) {
   opt.rk4.dt_coast = v.sim.dt_coast_s;
   opt.rk4.align = o.align;
   opt.sample_dt = v.sim.sample_dt_s;
+  if (o.step_budget) opt.budget.max_steps = *o.step_budget;
+  if (o.event_rows) opt.budget.max_events = static_cast<std::size_t>(*o.event_rows);
   return opt;
 }
 

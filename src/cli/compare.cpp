@@ -12,6 +12,7 @@
 #include <optional>
 
 #include "balsim/cli/commands.hpp"
+#include "option_checks.hpp"
 #include "balsim/error.hpp"
 #include "balsim/io/output.hpp"
 #include "balsim/io/vehicle_loader.hpp"
@@ -90,13 +91,13 @@ void register_compare(CLI::App& app, Commands& out) {
   CLI::App* cmd = app.add_subcommand(
       "compare", "Legacy 1983 loop vs classic RK4 at the same steps vs a CVODE reference; attribute the error");
   cmd->add_option("vehicle", a->vehicle, "Vehicle file (.yaml) or 1983 BALSIM deck (.dat)")->required();
-  cmd->add_option("--dt-burn", a->dt_burn, "DEL2 [s] (default from the vehicle file)")->check(CLI::PositiveNumber);
-  cmd->add_option("--dt-coast", a->dt_coast, "DEL1 [s] (default from the vehicle file)")->check(CLI::PositiveNumber);
+  cmd->add_option("--dt-burn", a->dt_burn, "DEL2 [s] (default from the vehicle file)")->check(positive_number());
+  cmd->add_option("--dt-coast", a->dt_coast, "DEL1 [s] (default from the vehicle file)")->check(positive_number());
   cmd->add_option("--sample-dt", a->sample_dt, "DELPT, the output interval [s] (default from the vehicle file)")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--t-stop", a->t_stop, "TSTOP [s] (default from the vehicle file)")->check(CLI::PositiveNumber);
+      ->check(positive_number());
+  cmd->add_option("--t-stop", a->t_stop, "TSTOP [s] (default from the vehicle file)")->check(positive_number());
   cmd->add_option("--rtol", a->rtol, "relative tolerance of the CVODE reference (default 1e-12)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number());
   cmd->add_option("--output-dir", a->output_dir, "where to write (default out/<file stem>/compare)");
   cmd->add_flag("--no-plot", a->no_plot, "do not write compare.png");
   cmd->add_flag("-q,--quiet", a->quiet, "print nothing on success");

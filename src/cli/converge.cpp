@@ -8,6 +8,7 @@
 #include <iostream>
 
 #include "balsim/cli/commands.hpp"
+#include "option_checks.hpp"
 #include "balsim/integrators/erk_integrator.hpp"
 #include "balsim/error.hpp"
 #include "balsim/io/output.hpp"
@@ -143,26 +144,26 @@ void register_converge(CLI::App& app, Commands& out) {
                   "burn steps DEL2 [s], comma-separated (default: halving 0.1 … 9.77e-5, 11 steps; --quick: "
                   "0.1 … 1.5625e-3)")
       ->delimiter(',')
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number());
   auto* ratio = cmd->add_option("--dt-ratio", a->dt_ratio,
                                 "coast/burn step ratio: dt_coast = R·dt_burn, both scaled together (default: "
                                 "the vehicle file's dt_coast_s/dt_burn_s)")
-                    ->check(CLI::PositiveNumber);
+                    ->check(positive_number());
   cmd->add_flag("--dt-coast-fixed", a->dt_coast_fixed,
                 "keep the coast step fixed (the vehicle file's dt_coast_s, or --dt-coast) and vary only the burn step")
       ->excludes(ratio);
   cmd->add_option("--dt-coast", a->dt_coast, "the fixed coast step with --dt-coast-fixed [s]")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number());
   cmd->add_option("--rtol", a->rtol,
                   "CVODE relative tolerances, comma-separated (default 1e-3 … 1e-12 by decades; --quick: 1e-3 … 1e-9)")
       ->delimiter(',')
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number());
   cmd->add_option("--atol-ratio", a->atol_ratio, "atol = ratio·rtol for every CVODE run (default 100, as run's 1e-10/1e-8)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number());
   cmd->add_option("--ref-rtol", a->ref_rtol,
                   "reference tolerance, 1e-14 … 1e-6 (default 1e-14, atol = ratio·rtol); its own error is estimated by a "
                   "rerun at max(ref-rtol/100, 1e-15)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number());
   cmd->add_option("--method", a->method, "CVODE method for the sweep and the reference: adams (default) | bdf")
       ->check(CLI::IsMember({"adams", "bdf"}));
   cmd->add_option("--erk-table", a->erk_table, "the erk sweep's embedded table (default " + ErkSettings{}.table + ")")
@@ -173,9 +174,9 @@ void register_converge(CLI::App& app, Commands& out) {
                   "cvode, erk (ARKODE ERK over the same tolerance sweep) (default: rk4,rk4-unaligned,legacy,cvode,erk)")
       ->delimiter(',');
   cmd->add_option("--sample-dt", a->sample_dt, "the common comparison grid [s] (default: the vehicle file's sample_dt_s)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number());
   cmd->add_option("--t-stop", a->t_stop, "time limit [s] (TSTOP; default from the vehicle file)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number());
   cmd->add_flag("--quick", a->quick, "a short study: 7 steps 0.1 … 1.5625e-3 s and rtol 1e-3 … 1e-9");
   cmd->add_option("--output-dir", a->output_dir, "where to write (default out/<file stem>/converge)");
   cmd->add_flag("--no-plots", a->no_plots, "do not run the plot script");

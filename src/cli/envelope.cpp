@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "balsim/cli/commands.hpp"
+#include "option_checks.hpp"
 #include "balsim/error.hpp"
 #include "balsim/io/dispersion_yaml.hpp"
 #include "balsim/io/output.hpp"
@@ -101,7 +102,7 @@ void register_envelope(CLI::App& app, Commands& out) {
   cmd->add_option("--elevation-low", a->opt.elevation_lo_deg, "lowest launch elevation searched [deg] (default 5)");
   cmd->add_option("--elevation-high", a->opt.elevation_hi_deg, "highest launch elevation searched [deg] (default 89)");
   cmd->add_option("--tolerance", a->opt.tolerance_deg, "final bracket of the maximum in elevation/azimuth [deg] (default 0.02)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number());
   cmd->add_option("--output-dir", a->output_dir, "where to write (default out/<file stem>_envelope)");
   cmd->add_option("--footprint", a->footprint, "a montecarlo output directory whose impact points the plot shows");
   cmd->footer("Writes DIR/envelope.json and DIR/envelope.png. Exit 0 ok, 2 bad input, 1 other errors.");

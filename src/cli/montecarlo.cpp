@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "balsim/cli/commands.hpp"
+#include "option_checks.hpp"
 #include "balsim/error.hpp"
 #include "balsim/io/dispersion_yaml.hpp"
 #include "balsim/io/output.hpp"
@@ -80,10 +81,7 @@ int cmd_montecarlo(const McArgs& a) {
   st.seed = a.seed;
   st.samples = a.samples;
   st.formulation_note = resolve_formulation(st.nominal, st.spec);
-  if (st.spec.parameters.empty() && !st.spec.wind.active() && !st.spec.atmosphere.temperature_pct &&
-      !st.spec.atmosphere.pressure_pct && st.spec.failures.empty())
-    throw InputError(st.spec.source, 0, 0, "dispersions", "nothing is dispersed; expected parameters, wind, "
-                                                          "atmosphere or failures");
+  check_something_dispersed(st.spec);
   const fs::path dir = a.output_dir.empty() ? fs::path("out") / (fs::path(a.in.vehicle).stem().string() + "_mc")
                                             : fs::path(a.output_dir);
   const int threads = a.threads > 0 ? a.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -165,13 +163,9 @@ int cmd_montecarlo(const McArgs& a) {
   for (const auto& l : j.lines) text += l + "\n";
   write_file_atomic(csv, text);
 
-  const FlightEngine engine(st.run, st.nominal.launch.psi0_rad);
-  const Outcome nominal = engine.fly(st.nominal);
-  const SampleTable table = parse_samples(text);
-  nlohmann::json stats = study_stats(table, st, nominal, a.confidence);
-  stats["settings"] = {{"integrator", a.in.integrator}, {"rtol", st.run.cvode.rtol}, {"atol", st.run.cvode.atol},
-                       };  // no thread or rank count: the files do not depend on them
+  nlohmann::json stats = montecarlo_stats(text, st, a.confidence, a.in.integrator);
   if (a.method == "linear") {
+    const FlightEngine engine(st.run, st.nominal.launch.psi0_rad);
     const LinearStudy lin = linear_study(st, engine);
     nlohmann::json lj = linear_json(lin, stats);
     write_file_atomic(dir / "linear.json", lj.dump(2) + "\n");
@@ -204,9 +198,9 @@ void register_montecarlo(CLI::App& app, Commands& out) {
   auto a = std::make_shared<McArgs>();
   CLI::App* cmd = app.add_subcommand("montecarlo", "Monte Carlo dispersion study (docs/dispersion.md)");
   add_study_options(*cmd, a->in);
-  cmd->add_option("--samples,-n", a->samples, "number of samples")->required()->check(CLI::PositiveNumber);
+  cmd->add_option("--samples,-n", a->samples, "number of samples")->required()->check(positive_number());
   cmd->add_option("--seed", a->seed, "seed (sample i's draws depend only on seed and i; default 1)");
-  cmd->add_option("--threads,-j", a->threads, "worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--threads,-j", a->threads, "worker threads (default: all cores)")->check(non_negative_number());
   cmd->add_option("--output-dir", a->output_dir, "where to write (default out/<file stem>_mc)");
   cmd->add_flag("--resume", a->resume, "fly only the samples missing from DIR/samples.csv (same study)");
   cmd->add_option("--method", a->method,
@@ -214,7 +208,7 @@ void register_montecarlo(CLI::App& app, Commands& out) {
                   "(central differences, J S J^T) to the Monte Carlo run: linear.json, ellipses in footprint.png")
       ->check(CLI::IsMember({"montecarlo", "linear"}));
   cmd->add_option("--confidence", a->confidence, "confidence of every interval (default 0.95)")
-      ->check(CLI::Range(0.5, 0.9999));
+      ->check(number_range(0.5, 0.9999));
   cmd->footer("Writes DIR/samples.csv (appended as samples finish; sorted at the end), DIR/run.json,\n"
               "DIR/stats.json, DIR/footprint.png, DIR/histograms.png. With MPI: mpirun -np K balsim montecarlo ...\n"
               "(rank 0 writes). Exit 0 ok, 2 bad input (nothing written), 1 other errors.");

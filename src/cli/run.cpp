@@ -7,6 +7,7 @@
 
 #include "balsim/balsim.hpp"
 #include "balsim/cli/commands.hpp"
+#include "option_checks.hpp"
 #include "balsim/error.hpp"
 #include "balsim/integrators/erk_integrator.hpp"
 #include "balsim/integrators/integrator.hpp"
@@ -28,7 +29,7 @@ struct RunArgs {
   std::string method = "adams";
   std::string erk_table;  // --erk-table; "": ErkSettings' default
   std::optional<double> rtol, atol, dt_burn, dt_coast, sample_dt, t_stop;
-  std::optional<long> max_steps;
+  std::optional<long> max_steps, step_budget, event_rows;
   bool no_align = false;
   std::string formulation, attitude;
   std::string physics;  // --physics balsim|listing1983; "": the vehicle file's
@@ -57,22 +58,28 @@ void add_run_options(CLI::App& cmd, RunArgs& a) {
       ->check(CLI::IsMember({"adams", "bdf"}));
   // Upper bounds: balsim/io/run_limits.hpp (beyond them CVODE's first step leaves every model).
   cmd.add_option("--rtol", a.rtol, "cvode/erk relative tolerance (default 1e-10, at most 0.1)")
-      ->check(CLI::PositiveNumber & CLI::Range(0.0, kMaxRtol));
+      ->check(positive_at_most(kMaxRtol));
   cmd.add_option("--atol", a.atol, "cvode/erk absolute tolerance, SI units, every component (default 1e-8, at most 1)")
-      ->check(CLI::PositiveNumber & CLI::Range(0.0, kMaxAtol));
+      ->check(positive_at_most(kMaxAtol));
   cmd.add_option("--max-steps", a.max_steps,
                  "cvode/erk: most steps between two output times (default 2000000, at most 1000000000)")
-      ->check(CLI::Range(1L, kMaxCvodeSteps));
+      ->check(number_range(1L, kMaxCvodeSteps));
+  cmd.add_option("--step-budget", a.step_budget,
+                 "cvode/erk: most steps of the whole flight (default 10000000, about 100 s; a normal flight takes\n"
+                 "1e3-1e5): a diverging flight ends with status run_limit, exit 3, its trajectory kept")
+      ->check(number_range(1, 1e9));
+  cmd.add_option("--event-rows", a.event_rows, "most event rows of a flight (default 1000000; status run_limit beyond)")
+      ->check(number_range(1, 1e7));
   cmd.add_option("--dt-burn", a.dt_burn, "rk4 step while any motor burns [s] (DEL2; default from the vehicle file)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number());
   cmd.add_option("--dt-coast", a.dt_coast, "rk4 step otherwise [s] (DEL1; default from the vehicle file)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number());
   cmd.add_flag("--no-align", a.no_align,
                "rk4: let steps straddle ignition, burnout and thrust-table breakpoints (as BALSIM did)");
   cmd.add_option("--sample-dt", a.sample_dt, "output interval [s] (default from the vehicle file)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number());
   cmd.add_option("--t-stop", a.t_stop, "time limit [s] (TSTOP; default from the vehicle file)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number());
   cmd.add_option("--formulation", a.formulation, "general | axisymmetric | nonrolling (NOROL -1/0/1)")
       ->check(CLI::IsMember({"general", "axisymmetric", "nonrolling"}));
   cmd.add_option("--attitude", a.attitude, "quaternion (default) | euler (default with --integrator legacy)")
@@ -85,7 +92,7 @@ void add_run_options(CLI::App& cmd, RunArgs& a) {
   cmd.add_option("--tables", a.tables,
                  "write tables 1..N (0-6) of the 1983 program's OUTPU to DIR/tables.txt, at the sample interval\n"
                  "(default: a deck's NCOUT = IJ gives N = J; YAML: none); docs/output-tables.md")
-      ->check(CLI::Range(0, 6));
+      ->check(number_range(0, 6));
   cmd.add_option("--units", a.units, "units of tables.txt and the summary table: metric | imperial\n"
                                      "(default: a deck's NCOUT >= 10 metric, else imperial; YAML: metric)")
       ->check(CLI::IsMember({"metric", "imperial"}));
@@ -120,6 +127,8 @@ FlyOptions fly_options(const RunArgs& a) {
   o.formulation = a.formulation;
   o.attitude = a.attitude;
   o.physics = a.physics;
+  o.step_budget = a.step_budget;
+  o.event_rows = a.event_rows;
   return o;
 }
 
@@ -184,7 +193,10 @@ int run_case(const RunArgs& a, const Vehicle& v, OutputSet& files, const fs::pat
   summary_out = r.summary;
 
   if (r.summary.failed()) {
-    std::cerr << "balsim: " << (r.summary.status == "model_range" ? "out of model range: " : "solver failure: ")
+    std::cerr << "balsim: "
+              << (r.summary.status == "model_range" ? "out of model range: "
+                  : r.summary.status == "run_limit" ? "stopped: "
+                                                    : "solver failure: ")
               << r.summary.message << "\n";
     const auto names = sys.layout().names();
     std::cerr << fmt::format("balsim: last good state at t = {:.17g} s:", r.integration.t_final);

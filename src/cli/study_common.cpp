@@ -5,9 +5,11 @@
 
 
 #include "balsim/cli/commands.hpp"
+#include "option_checks.hpp"
 #include "balsim/error.hpp"
 #include "balsim/io/dispersion_yaml.hpp"
 #include "balsim/io/vehicle_yaml.hpp"
+#include "balsim/studies/montecarlo.hpp"
 
 namespace balsim::cli {
 
@@ -18,10 +20,10 @@ void add_study_options(CLI::App& cmd, StudyInput& in) {
   cmd.add_option("--dispersions", in.dispersions, "a YAML file whose `dispersions:` section is used instead");
   cmd.add_option("--integrator", in.integrator, "cvode (default) | rk4")->check(CLI::IsMember({"cvode", "rk4"}));
   cmd.add_option("--rtol", in.rtol, "CVODE relative tolerance (default 1e-8: impact error < 1 m, docs/dispersion.md)")
-      ->check(CLI::PositiveNumber);
-  cmd.add_option("--atol", in.atol, "CVODE absolute tolerance (default 1e-6)")->check(CLI::PositiveNumber);
-  cmd.add_option("--dt-burn", in.dt_burn, "rk4 step while a motor burns [s]")->check(CLI::PositiveNumber);
-  cmd.add_option("--dt-coast", in.dt_coast, "rk4 step otherwise [s]")->check(CLI::PositiveNumber);
+      ->check(positive_number());
+  cmd.add_option("--atol", in.atol, "CVODE absolute tolerance (default 1e-6)")->check(positive_number());
+  cmd.add_option("--dt-burn", in.dt_burn, "rk4 step while a motor burns [s]")->check(positive_number());
+  cmd.add_option("--dt-coast", in.dt_coast, "rk4 step otherwise [s]")->check(positive_number());
   cmd.add_flag("--no-plots", in.no_plots, "do not run the plot script");
   cmd.add_option("--python", in.python, "Python with matplotlib (default /usr/bin/python3)");
   cmd.add_option("--plot-script", in.plot_script, "plot script (default scripts/plot_footprint.py of balsim's data directory)");
@@ -39,10 +41,8 @@ LoadedStudy load_study(const StudyInput& in) {
   const std::string dtext = in.dispersions.empty() ? text : read_text_file(in.dispersions);
   s.spec = parse_dispersions(dtext, in.dispersions.empty() ? in.vehicle : in.dispersions, s.nominal);
   s.run.integrator = in.integrator == "rk4" ? IntegratorKind::Rk4 : IntegratorKind::Cvode;
-  // Study defaults (docs/dispersion.md, "Integrator settings"): rtol 1e-8, atol 1e-6 keep the
-  // robot9 and Mk66 impact points within 1 m of rtol 1e-12 (bench/bench_montecarlo.cpp measures it).
-  s.run.cvode.rtol = in.rtol.value_or(1e-8);
-  s.run.cvode.atol = in.atol.value_or(1e-6);
+  s.run.cvode.rtol = in.rtol.value_or(studies::kStudyRtol);  // docs/dispersion.md, "Integrator settings"
+  s.run.cvode.atol = in.atol.value_or(studies::kStudyAtol);
   if (in.dt_burn) s.run.rk4.dt_burn = *in.dt_burn;
   if (in.dt_coast) s.run.rk4.dt_coast = *in.dt_coast;
   s.fingerprint = text + "\n--\n" + dtext + "\n--\n" +

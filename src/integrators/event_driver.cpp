@@ -8,6 +8,8 @@
 #include <limits>
 #include <vector>
 
+#include <fmt/format.h>
+
 #include "balsim/error.hpp"
 #include "integration_common.hpp"
 
@@ -96,6 +98,8 @@ class Driver {
   Vec event_state(std::size_t i) { return Vec(y_ev_.data() + i * n_, n_); }
   IntegrationResult finish(Status s, std::string message, ConstVec y);
   IntegrationResult run_steps(std::vector<double>& y0);
+  /// Which bound of p_.budget the run has reached after its latest step ("" if none).
+  std::string over_budget();
 
   const Problem& p_;
   Stepper& st_;
@@ -118,6 +122,7 @@ class Driver {
   bool zero_check_pending_ = false;  ///< finds_roots(): evaluate g at the restart before stepping
   bool stop_set_ = false;
   long steps_since_output_ = 0;
+  long steps_total_ = 0;  ///< steps of the whole run (RunBudget::max_steps)
   std::string terminal_name_;
   std::chrono::steady_clock::time_point wall0_ = std::chrono::steady_clock::now();
 };
@@ -327,6 +332,20 @@ IntegrationResult Driver::finish(Status s, std::string message, ConstVec y) {
   return std::move(res_);
 }
 
+std::string Driver::over_budget() {
+  const RunBudget& b = p_.budget;
+  ++steps_total_;
+  if (b.max_steps > 0 && steps_total_ >= b.max_steps)
+    return fmt::format("{} integration steps by t = {:.17g} s (the step budget)", steps_total_, t_);
+  if (b.max_events > 0 && res_.events.size() >= b.max_events)
+    return fmt::format("{} events recorded by t = {:.17g} s (the event-row limit)", res_.events.size(), t_);
+  if (b.max_wall_s > 0.0 && steps_total_ % 256 == 0) {
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0_).count();
+    if (s >= b.max_wall_s) return fmt::format("{:.1f} s of wall-clock time by t = {:.17g} s (the time budget)", s, t_);
+  }
+  return {};
+}
+
 IntegrationResult Driver::run_steps(std::vector<double>& y0) {
   st_.start(t_, y0);
   save_good();
@@ -373,6 +392,9 @@ IntegrationResult Driver::run_steps(std::vector<double>& y0) {
       const Next nx = after_step(r, null_step);
       if (nx == Next::Terminal) return finish(Status::TerminalEvent, terminal_name_, st_.y());
       if (nx == Next::Done) return finish(Status::Ok, {}, st_.y());
+      if (!null_step)  // the step's records are out: the run may end here on its state
+        if (const std::string over = over_budget(); !over.empty())
+          return finish(Status::SolverFailure, kRunLimitMessage + over, st_.y());
       if (nx == Next::SegmentEnd) {
         seg_start = t_;
         break;

@@ -205,6 +205,8 @@ FlightResult simulate(const SixDof& sys, const RunOptions& opt) {
   FlightResult res;
   res.warnings = sys.propulsion().warnings();
   Problem p = make_problem(sys, opt.sample_dt);
+  p.budget = opt.budget;
+  if (p.budget.max_steps == 0 && integrator_info(opt.integrator).adaptive) p.budget.max_steps = kDefaultStepBudget;
 
   auto& sum = res.summary;
   std::vector<double> row;
@@ -356,6 +358,10 @@ FlightResult simulate(const SixDof& sys, const RunOptions& opt) {
                   " s; the trajectory up to there is kept (docs/models/flight-limits.md)";
   } else if (res.integration.status == Status::SolverFailure && is_left_model_range(why)) {
     sum.status = "model_range";  // a fixed step (rk4, the 1983 loop) left a model's range
+  } else if (res.integration.status == Status::SolverFailure && why.rfind(kRunLimitMessage, 0) == 0) {
+    sum.status = "run_limit";
+    sum.message = why + "; the flight is probably diverging (a damping coefficient clp, cmq or cnr of the wrong "
+                        "sign?); the trajectory up to there is kept (--step-budget, --event-rows raise the limits)";
   }
   return res;
 }

@@ -214,4 +214,24 @@ SampleTable parse_samples(const std::string& text) {
   return t;
 }
 
+void check_something_dispersed(const DispersionSpec& spec) {
+  if (spec.parameters.empty() && !spec.wind.active() && !spec.atmosphere.temperature_pct &&
+      !spec.atmosphere.pressure_pct && spec.failures.empty())
+    throw InputError(spec.source, 0, 0, "dispersions", "nothing is dispersed; expected parameters, wind, "
+                                                       "atmosphere or failures");
+}
+
+std::string fly_samples(const Study& s, int threads) {
+  std::vector<std::uint64_t> all(static_cast<std::size_t>(s.samples));
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
+  std::vector<std::string> lines(all.size());
+  RunnerOptions o;
+  o.threads = threads;
+  o.on_line = [&](std::uint64_t i, const std::string& line) { lines[i] = line; };
+  run_indices(s, all, o);
+  std::string text = samples_header(s) + "\n";
+  for (const auto& l : lines) text += l + "\n";
+  return text;
+}
+
 }  // namespace balsim::studies

@@ -162,6 +162,16 @@ json study_stats(const SampleTable& t, const Study& s, const Outcome& nominal, d
   return j;
 }
 
+json montecarlo_stats(const std::string& samples_csv, const Study& s, double confidence,
+                      const std::string& integrator) {
+  const FlightEngine engine(s.run, s.nominal.launch.psi0_rad);
+  const Outcome nominal = engine.fly(s.nominal);
+  json stats = study_stats(parse_samples(samples_csv), s, nominal, confidence);
+  // No thread or rank count: the files do not depend on them.
+  stats["settings"] = {{"integrator", integrator}, {"rtol", s.run.cvode.rtol}, {"atol", s.run.cvode.atol}};
+  return stats;
+}
+
 std::string stats_text(const json& st) {
   std::string s;
   const auto& c = st["counts"];

@@ -80,6 +80,18 @@ struct Record {
 
 using Recorder = std::function<void(const Record&)>;
 
+/// Bounds on the work of one run (0: no bound), against a run that diverges (a damping
+/// coefficient of the wrong sign spins the vehicle up: the step shrinks without end, and event
+/// rows such as max_mach pile up). Reaching one ends the run as a failure (Status::SolverFailure)
+/// on the last good state, everything recorded so far kept, with a message that starts with
+/// kRunLimitMessage. The CLI's defaults: balsim/io/run_limits.hpp.
+struct RunBudget {
+  long max_steps = 0;          ///< steps of the whole run (adaptive and fixed-step steppers)
+  std::size_t max_events = 0;  ///< state and time events recorded (each is one trajectory row)
+  double max_wall_s = 0.0;     ///< wall-clock seconds of the run
+};
+inline constexpr const char* kRunLimitMessage = "run limit: ";
+
 struct Problem {
   const OdeSystem* system = nullptr;
   std::vector<double> y0;
@@ -101,6 +113,7 @@ struct Problem {
   /// Optional names of the state components (failure messages name the components with the
   /// largest weighted local errors); empty → y[i].
   std::vector<std::string> state_names;
+  RunBudget budget;  ///< limits on the run's work (none by default)
 };
 
 /// All state-event values at (t, y; branch): Problem::g_all if set, else each g in turn.

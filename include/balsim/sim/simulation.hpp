@@ -25,6 +25,12 @@
 
 namespace balsim {
 
+/// Default bounds on one flight's work (RunOptions::budget; docs/vehicle-format.md, "Run
+/// limits"): 10 million CVODE/ERK steps (about 100 s on one core; a normal flight takes 1e3–1e5)
+/// and 1 million event rows (a normal flight records tens).
+inline constexpr long kDefaultStepBudget = 10000000;
+inline constexpr std::size_t kDefaultEventRows = 1000000;
+
 struct RunOptions {
   IntegratorKind integrator = IntegratorKind::Cvode;
   CvodeSettings cvode;
@@ -35,6 +41,10 @@ struct RunOptions {
   /// false → summary only: sample rows are neither evaluated nor kept (events, start and end
   /// still are), for studies that need only FlightSummary. CVODE's steps do not depend on it.
   bool record_rows = true;
+  /// Bounds on the run's work; reaching one ends it with status "run_limit" (a failure, exit 3).
+  /// max_steps 0 → kDefaultStepBudget for cvode/erk and none for the fixed-step methods (whose
+  /// steps the run limits bound before the run: t_stop / dt ≤ kMaxFixedSteps).
+  RunBudget budget{0, kDefaultEventRows, 0.0};
 };
 
 /// One column of the trajectory table.
@@ -78,7 +88,8 @@ inline constexpr const char* kModelFloorEvent = "model_floor";
 struct FlightSummary {
   /// "ok" (termination altitude reached), "time_limit" (TSTOP), "model_range" (the flight reached
   /// the end of a model's range: the atmosphere's ceiling or floor, or a fixed step left a model's
-  /// range), "solver_failure". The last two are failures (failed(): exit 3, rows kept).
+  /// range), "run_limit" (RunOptions::budget reached: the flight is probably diverging),
+  /// "solver_failure". The last three are failures (failed(): exit 3, rows kept).
   std::string status;
   std::string message;
   double range_m = 0.0, cross_range_m = 0.0;
@@ -95,8 +106,8 @@ struct FlightSummary {
   /// Legacy loop: range_m (= final XI, XIO included), flight_time_s, apogee_m/_time_s (largest
   /// ALT at full steps), max_mach, max_qbar_pa (full steps) are the listing's own (OUTAB) values.
   bool listing_values = false;
-  /// The flight did not end normally ("model_range" or "solver_failure"): exit 3.
-  bool failed() const { return status == "model_range" || status == "solver_failure"; }
+  /// The flight did not end normally ("model_range", "run_limit" or "solver_failure"): exit 3.
+  bool failed() const { return status == "model_range" || status == "solver_failure" || status == "run_limit"; }
 };
 
 struct FlightResult {

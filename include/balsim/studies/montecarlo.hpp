@@ -31,6 +31,15 @@ struct Study {
   std::string formulation_note;  ///< non-empty when the formulation was changed (see fly_nominal)
 };
 
+/// The study's integrator defaults (docs/dispersion.md, "Integrator settings"): rtol 1e-8,
+/// atol 1e-6 keep the robot9 and Mk66 impact points within 1 m of rtol 1e-12
+/// (bench/bench_montecarlo.cpp measures it).
+inline constexpr double kStudyRtol = 1e-8;
+inline constexpr double kStudyAtol = 1e-6;
+
+/// Throws InputError (located at the section) when the spec disperses nothing.
+void check_something_dispersed(const DispersionSpec& spec);
+
 /// Resolves the formulation: an 'axisymmetric' / 'nonrolling' vehicle whose dispersions break
 /// the symmetry flies every sample (and the nominal) with 'general' (the same equations with the
 /// full inertia tensor, SM 1081 (2.3,16–17)); the returned note says so ("" when unchanged).
@@ -61,6 +70,10 @@ struct RunnerOptions {
 /// Flies `indices` with `threads` worker threads; results are handed to on_line on the calling
 /// thread in completion order.
 void run_indices(const Study& s, const std::vector<std::uint64_t>& indices, const RunnerOptions& o);
+
+/// Every sample of the study flown in memory with `threads` workers: samples.csv's final text
+/// (header, then one line per sample in index order) — the bytes `balsim montecarlo` writes.
+std::string fly_samples(const Study& s, int threads);
 
 /// A parsed samples.csv.
 struct SampleTable {

@@ -24,6 +24,10 @@ const std::vector<double>& report_percentiles();
 const std::vector<double>& report_probabilities();
 
 nlohmann::json study_stats(const SampleTable& t, const Study& s, const Outcome& nominal, double confidence);
+/// stats.json as `balsim montecarlo` writes it for the final samples.csv text: the nominal
+/// flight, study_stats() and the integrator settings (`integrator`: "cvode" or "rk4").
+nlohmann::json montecarlo_stats(const std::string& samples_csv, const Study& s, double confidence,
+                                const std::string& integrator);
 /// The printed summary of study_stats().
 std::string stats_text(const nlohmann::json& st);
 /// Outcome as JSON (the nominal flight's line of stats.json, the envelope's cases).
