@@ -287,12 +287,12 @@ BOOST_AUTO_TEST_CASE(outab_text_converts_to_imperial) {
   BOOST_REQUIRE(imp.size() == 4u);
   BOOST_TEST(imp[2].find("(FT)") != std::string::npos);
   BOOST_TEST(imp[2].find("(LB/FT2)") != std::string::npos);
-  BOOST_TEST(words(imp[3]) == (std::vector<std::string>{"x", "10000.0", "1000.0", "12.500", "6.250", "1.5000", "200.0", "ok"}),
+  BOOST_TEST(words(imp[3]) == (std::vector<std::string>{"x", "10000.0", "1000.0", "12.500", "6.250", "1.5000", "200.0", "0.0", "10000.0", "ok"}),
              imp[3]);
   const auto met = lines_of(outab_text({c}, UnitSystem::Metric));
   BOOST_TEST(met[2].find("(M)") != std::string::npos);
   BOOST_TEST(met[2].find("(N/M2)") != std::string::npos);
-  BOOST_TEST(words(met[3]) == (std::vector<std::string>{"x", "3048.0", "304.8", "12.500", "6.250", "1.5000", "9576.1", "ok"}),
+  BOOST_TEST(words(met[3]) == (std::vector<std::string>{"x", "3048.0", "304.8", "12.500", "6.250", "1.5000", "9576.1", "0.0", "3048.0", "ok"}),
              met[3]);
 }
 
@@ -311,33 +311,37 @@ BOOST_AUTO_TEST_CASE(cli_cases_csv_equals_the_per_case_summaries) {
   BOOST_REQUIRE_MESSAGE(rc == 0, slurp(d / "log"));
   const auto csv = lines_of(slurp(d / "out" / "cases.csv"));
   BOOST_REQUIRE(csv.size() == 3u);
-  BOOST_TEST(csv[0] == "case,status,range [m],apogee [m],flight_time [s],apogee_time [s],max_mach [-],max_qbar [Pa]");
+  BOOST_TEST(csv[0] == "case,status,range [m],apogee [m],flight_time [s],apogee_time [s],max_mach [-],max_qbar [Pa],"
+                       "cross_range [m],ground_range [m]");
   const std::string log = slurp(d / "log");
   const char* names[] = {"low", "high"};
   std::vector<double> ranges;
   for (int i = 0; i < 2; ++i) {
     const auto f = split(csv[static_cast<std::size_t>(i) + 1], ',');
-    BOOST_REQUIRE(f.size() == 8u);
+    BOOST_REQUIRE(f.size() == 10u);
     BOOST_TEST(f[0] == names[i]);
     const auto j = nlohmann::json::parse(slurp(d / "out" / names[i] / "summary.json"));
     BOOST_TEST(j.at("case") == names[i]);
     BOOST_TEST(f[1] == j.at("status").get<std::string>());
     // Both are printed with round-trip precision: the same doubles, compared exactly.
-    const char* keys[] = {"range_m", "apogee_m", "flight_time_s", "apogee_time_s", "max_mach", "max_qbar_pa"};
-    for (int k = 0; k < 6; ++k)
+    const char* keys[] = {"range_m",  "apogee_m",    "flight_time_s", "apogee_time_s",
+                          "max_mach", "max_qbar_pa", "cross_range_m", "ground_range_m"};
+    for (int k = 0; k < 8; ++k)
       BOOST_TEST(std::stod(f[static_cast<std::size_t>(k) + 2]) == j.at(keys[k]).get<double>(), names[i] << " " << keys[k]);
     ranges.push_back(j.at("range_m").get<double>());
     BOOST_TEST(fs::exists(d / "out" / names[i] / "trajectory.csv"));
     BOOST_TEST(fs::exists(d / "out" / names[i] / "events.csv"));
     // The printed OUTAB row: the same numbers, rounded as the table prints them (metric default).
-    const std::string row = fmt::format("{:.1f} {:.1f} {:.3f} {:.3f} {:.4f} {:.1f} {}", j.at("range_m").get<double>(),
-                                        j.at("apogee_m").get<double>(), j.at("flight_time_s").get<double>(),
-                                        j.at("apogee_time_s").get<double>(), j.at("max_mach").get<double>(),
-                                        j.at("max_qbar_pa").get<double>(), j.at("status").get<std::string>());
+    const std::string row = fmt::format("{:.1f} {:.1f} {:.3f} {:.3f} {:.4f} {:.1f} {:.1f} {:.1f} {}",
+                                        j.at("range_m").get<double>(), j.at("apogee_m").get<double>(),
+                                        j.at("flight_time_s").get<double>(), j.at("apogee_time_s").get<double>(),
+                                        j.at("max_mach").get<double>(), j.at("max_qbar_pa").get<double>(),
+                                        j.at("cross_range_m").get<double>(), j.at("ground_range_m").get<double>(),
+                                        j.at("status").get<std::string>());
     bool found = false;
     for (const auto& l : lines_of(log)) {
       const auto w = words(l);
-      if (w.size() == 8 && w[0] == names[i]) {
+      if (w.size() == 10 && w[0] == names[i]) {
         std::string rest;
         for (std::size_t k = 1; k < w.size(); ++k) rest += (k > 1 ? " " : "") + w[k];
         BOOST_TEST(rest == row);

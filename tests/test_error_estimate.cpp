@@ -219,15 +219,21 @@ BOOST_AUTO_TEST_CASE(summary_json_schema_and_text) {
   nlohmann::json j = summary_json(v, r);
   BOOST_TEST(j["apogee_m"].is_number());  // without an estimate: plain numbers
   const ErrorEstimateReport rep = estimate_run_errors(sys, o, r);
+  const nlohmann::json plain = j;
   apply_error_estimates(j, rep);
-  BOOST_TEST(j["apogee_m"]["value"].get<double>() == r.summary.apogee_m);
-  BOOST_TEST(j["apogee_m"]["error_estimate"].get<double>() > 0.0);
+  // The summary keeps its shape and values: only the "error_estimate" object is added.
+  nlohmann::json without = j;
+  without.erase("error_estimate");
+  BOOST_TEST(without == plain);
+  const nlohmann::json& e = j["error_estimate"]["estimates"];
+  BOOST_TEST(e["apogee_m"].get<double>() > 0.0);
   for (const char* k : {"range_m", "cross_range_m", "ground_range_m", "apogee_above_launch_m", "apogee_time_s",
                         "flight_time_s", "impact_speed_mps", "max_mach", "max_qbar_pa", "final_mass_kg"})
-    BOOST_TEST((j[k].is_object() && j[k].contains("value") && j[k].contains("error_estimate")), k);
-  BOOST_TEST(j["stages"][1]["burnout_speed_mps"]["value"].get<double>() == *r.summary.stages[1].burnout_speed_mps);
-  BOOST_TEST(j["stages"][0]["burnout_speed_mps"].is_null());  // the failed stage: nothing to estimate
-  BOOST_TEST(j["initial_mass_kg"].is_number());              // an input, not integrated
+    BOOST_TEST((e.contains(k) && e[k].is_number()), k);
+  BOOST_TEST(e["stages"][1]["burnout_speed_mps"].get<double>() > 0.0);
+  BOOST_TEST(e["stages"][1]["name"] == j["stages"][1]["name"]);
+  BOOST_TEST(!e["stages"][0].contains("burnout_speed_mps"));  // the failed stage: nothing to estimate
+  BOOST_TEST(!e.contains("initial_mass_kg"));                // an input, not integrated
   BOOST_TEST(j["error_estimate"]["method"] == "cvode_tolerance_over_100");
   BOOST_TEST(j["error_estimate"]["check_settings"]["rtol"].get<double>() == 1e-10);
   BOOST_TEST(j["error_estimate"]["available"].get<bool>());
@@ -253,8 +259,8 @@ BOOST_AUTO_TEST_CASE(cli_run_error_estimate) {
   const auto j3 = nlohmann::json::parse(slurp(d3 / "summary.json"));
   BOOST_TEST(j1["apogee_m"].is_number());
   BOOST_TEST(!j1.contains("error_estimate"));
-  BOOST_TEST(j2["apogee_m"]["value"].get<double>() == j1["apogee_m"].get<double>());  // same run
-  BOOST_TEST(j2["apogee_m"]["error_estimate"].get<double>() > 0.0);
+  BOOST_TEST(j2["apogee_m"].get<double>() == j1["apogee_m"].get<double>());  // same run, same shape
+  BOOST_TEST(j2["error_estimate"]["estimates"]["apogee_m"].get<double>() > 0.0);
   BOOST_TEST(j3["error_estimate"]["method"] == "richardson_half_step");
   const std::string out = slurp("ee2.log");
   BOOST_TEST(out.find("estimated integration errors") != std::string::npos);

@@ -9,6 +9,7 @@
 
 #include "balsim/cli/commands.hpp"
 #include "option_checks.hpp"
+#include "progress.hpp"
 #include "balsim/integrators/erk_integrator.hpp"
 #include "balsim/error.hpp"
 #include "balsim/io/output.hpp"
@@ -109,11 +110,30 @@ int cmd_converge(const ConvergeArgs& a) {
   const std::string script =
       a.plot_script.empty() ? script_path("plot_convergence.py").string() : a.plot_script;
 
+  // The reference, its check, every fixed step of every method, every tolerance.
+  const long total = static_cast<long>(2 + s.fixed_step_methods.size() * s.dt_burn_s.size() + s.rtols.size() +
+                                       s.erk_rtols.size());
+  Progress progress("converge", total, a.quiet || a.verbose);  // --verbose prints every run instead
+  long started = 0, expected = total;
   if (!a.quiet)
-    s.progress = [&a](const std::string& msg) {
-      if (a.verbose || msg.find("not available") != std::string::npos) std::cerr << "converge: " << msg << "\n";
+    s.progress = [&](const std::string& msg) {
+      const bool skipped = msg.find("not available") != std::string::npos;
+      if (a.verbose || skipped) {
+        progress.clear();
+        std::cerr << "converge: " << msg << "\n";
+      }
+      if (skipped) {  // the method's first run was announced; none of its steps runs
+        --started;
+        expected -= static_cast<long>(s.dt_burn_s.size());
+        progress.set_total(expected);
+        return;
+      }
+      if (started++ > 0) progress.done();
+      progress.starting(msg);
     };
   ConvergenceStudy st = run_convergence_study(sys, s);
+  if (started > 0) progress.done();
+  progress.finish();
 
   write_file_atomic(dir / "convergence.csv", convergence_csv(st));
   std::string plot_problem = a.no_plots ? "plots not requested (--no-plots)" : "";

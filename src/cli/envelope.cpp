@@ -9,6 +9,7 @@
 
 #include "balsim/cli/commands.hpp"
 #include "option_checks.hpp"
+#include "progress.hpp"
 #include "balsim/error.hpp"
 #include "balsim/io/dispersion_yaml.hpp"
 #include "balsim/io/output.hpp"
@@ -50,7 +51,11 @@ int cmd_envelope(const EnvArgs& a) {
   if (a.in.dt_burn) run.rk4.dt_burn = *a.in.dt_burn;
   if (a.in.dt_coast) run.rk4.dt_coast = *a.in.dt_coast;
   const FlightEngine engine(run, v.launch.psi0_rad);
-  const Envelope env = find_envelope(v, engine, a.opt);
+  EnvelopeOptions eo = a.opt;
+  Progress progress("envelope", envelope_flights(v, eo), a.in.quiet);
+  eo.on_flight = [&](int) { progress.done("flights"); };
+  const Envelope env = find_envelope(v, engine, eo);
+  progress.finish();
   const fs::path dir = a.output_dir.empty() ? fs::path("out") / (fs::path(a.in.vehicle).stem().string() + "_envelope")
                                             : fs::path(a.output_dir);
   nlohmann::json j;

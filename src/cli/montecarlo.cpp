@@ -21,6 +21,7 @@
 #include "balsim/studies/montecarlo.hpp"
 #include "balsim/studies/report.hpp"
 #include "mpi_world.hpp"
+#include "progress.hpp"
 #include "study_common.hpp"
 
 namespace balsim::cli {
@@ -46,29 +47,6 @@ std::uint64_t fnv1a(const std::string& s) {
   return h;
 }
 
-/// The progress line (terminal only).
-class Progress {
- public:
-  Progress(bool on, long total) : on_(on), total_(total), t0_(std::chrono::steady_clock::now()) {}
-  void tick() {
-    ++done_;
-    if (!on_) return;
-    const auto now = std::chrono::steady_clock::now();
-    if (now - last_ < std::chrono::milliseconds(200) && done_ != total_) return;
-    last_ = now;
-    const double s = std::chrono::duration<double>(now - t0_).count();
-    const double rate = s > 0 ? static_cast<double>(done_) / s : 0.0;
-    std::fprintf(stderr, "\r%ld/%ld samples, %.0f /s, ETA %.0f s   ", done_, total_, rate,
-                 rate > 0 ? static_cast<double>(total_ - done_) / rate : 0.0);
-    if (done_ == total_) std::fprintf(stderr, "\n");
-  }
-
- private:
-  bool on_;
-  long total_, done_ = 0;
-  std::chrono::steady_clock::time_point t0_, last_{};
-};
-
 int cmd_montecarlo(const McArgs& a) {
   MpiWorld& mpi = MpiWorld::get();
   const bool root = mpi.rank() == 0;
@@ -92,7 +70,6 @@ int cmd_montecarlo(const McArgs& a) {
                                    {"fingerprint", fmt::format("{:016x}", fnv1a(ls.fingerprint))},
                                    {"vehicle", a.in.vehicle},
                                    {"dispersions", st.spec.source}};
-  const bool tty = !a.in.quiet && isatty(STDERR_FILENO);
 
   // Rank 0 owns the files; the pending list goes to every rank.
   std::vector<std::uint64_t> pending;
@@ -130,12 +107,12 @@ int cmd_montecarlo(const McArgs& a) {
   for (std::size_t k = 0; k < pending.size(); ++k)
     if (static_cast<int>(k % static_cast<std::size_t>(mpi.size())) == mpi.rank()) mine.push_back(pending[k]);
 
-  Progress progress(tty && root, static_cast<long>(pending.size()));
+  Progress progress("montecarlo", static_cast<long>(pending.size()), a.in.quiet || !root);
   const auto append = [&](const std::string& line) {
     std::fwrite(line.data(), 1, line.size(), out);
     std::fputc('\n', out);
     std::fflush(out);  // each finished sample is on disk before the next
-    progress.tick();
+    progress.done();
   };
   const auto t0 = std::chrono::steady_clock::now();
   RunnerOptions ro;
@@ -152,6 +129,7 @@ int cmd_montecarlo(const McArgs& a) {
     return 0;
   }
   mpi.finish_receiving(append);
+  progress.finish();
   std::fclose(out);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 

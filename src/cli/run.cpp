@@ -4,10 +4,12 @@
 #include <algorithm>
 #include <filesystem>
 #include <iostream>
+#include <set>
 
 #include "balsim/balsim.hpp"
 #include "balsim/cli/commands.hpp"
 #include "option_checks.hpp"
+#include "progress.hpp"
 #include "balsim/error.hpp"
 #include "balsim/integrators/erk_integrator.hpp"
 #include "balsim/integrators/integrator.hpp"
@@ -18,6 +20,7 @@
 #include "balsim/io/vehicle_loader.hpp"
 #include "balsim/sim/error_estimate.hpp"
 #include "balsim/sim/cases.hpp"
+#include "balsim/sim/sanity.hpp"
 #include "balsim/sim/simulation.hpp"
 #include "run_checks.hpp"
 
@@ -163,6 +166,7 @@ struct CaseOutput {
   std::string case_name;  ///< "" for the one case of a file without cases
   int tables = 0;         ///< OUTPU tables 1..tables to tables.txt
   UnitSystem units = UnitSystem::Metric;
+  Progress* progress = nullptr;  ///< the progress line of a run of several cases (cleared before printing)
 };
 
 /// Flies one case (command-line overrides applied) and writes its files to `dir`; returns the
@@ -192,6 +196,7 @@ int run_case(const RunArgs& a, const Vehicle& v, OutputSet& files, const fs::pat
   if (out.tables > 0 && !r.rows.empty()) files.write(sub / "tables.txt", tables_text(sys, r, out.tables, out.units, out.case_name));
   summary_out = r.summary;
 
+  if (out.progress) out.progress->clear();
   if (r.summary.failed()) {
     std::cerr << "balsim: "
               << (r.summary.status == "model_range" ? "out of model range: "
@@ -225,9 +230,14 @@ int cmd_run(const RunArgs& a) {
     throw InputError("--error-estimate", "not available for the legacy integrator (use cvode, erk or rk4)");
   CaseSet set = load_cases(a.vehicle);
   const OptionKeys options = option_keys(a);
+  std::set<std::string> warned;  // each warning once, however many cases share it
   for (RunCase& c : set.cases) {
     apply_fly_options(fly_options(a), c.vehicle);
     check_case(c, set.named, options);
+    for (const std::string& w : sanity_warnings(c.vehicle))  // at load time, before anything flies
+      if (warned.insert(w).second)
+        std::cerr << "balsim: warning: " << a.vehicle << (set.named ? " (case " + c.name + ")" : "") << ": " << w
+                  << "\n";
   }
   CaseOutput out;
   out.tables = a.tables >= 0 ? a.tables : set.deck_ncout ? ncout_tables(*set.deck_ncout) : 0;
@@ -239,12 +249,17 @@ int cmd_run(const RunArgs& a) {
   OutputSet files(root);  // the whole run's files appear together (balsim/io/output_set.hpp)
   std::vector<CaseOutcome> outcomes;
   int status = 0;
+  Progress progress("run", static_cast<long>(set.cases.size()), a.quiet || !set.named);
+  out.progress = &progress;
   for (const RunCase& c : set.cases) {
     out.case_name = set.named ? c.name : "";
+    progress.starting("case " + c.name);
     FlightSummary s;
     status = std::max(status, run_case(a, c.vehicle, files, set.named ? fs::path(c.name) : fs::path(), out, s));
+    progress.done("case " + c.name);
     outcomes.push_back({c.name, s});
   }
+  progress.finish();
   files.write("cases.csv", cases_csv(outcomes));
   files.commit();
   if (a.plots)  // after the commit: the plots read the files in place

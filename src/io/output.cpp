@@ -1,5 +1,6 @@
 #include "balsim/io/output.hpp"
 #include "balsim/io/output_set.hpp"
+#include "balsim/sim/sanity.hpp"
 
 #include <fmt/format.h>
 
@@ -67,6 +68,21 @@ std::string events_csv(const FlightResult& r) {
   return s;
 }
 
+namespace {
+
+/// Did the flight pass its apogee (an apogee event; the 1983 loop's own maximum for a flight
+/// that reached the ground)? A time-limited flight may still be climbing.
+bool apogee_reached(const FlightResult& r) {
+  for (const auto& e : r.events)
+    if (e.name == "apogee") return true;
+  return r.summary.listing_values && r.summary.status == "ok";
+}
+
+/// Did the flight reach its termination height (the ground, ALTST)?
+bool impact_reached(const FlightResult& r) { return r.summary.status == "ok"; }
+
+}  // namespace
+
 nlohmann::json summary_json(const Vehicle& v, const FlightResult& r) {
   using nlohmann::json;
   const auto& s = r.summary;
@@ -78,7 +94,11 @@ nlohmann::json summary_json(const Vehicle& v, const FlightResult& r) {
   j["message"] = s.message;
   j["range_m"] = s.range_m;
   j["cross_range_m"] = s.cross_range_m;
-  j["ground_range_m"] = std::hypot(s.range_m, s.cross_range_m);
+  j["ground_range_m"] = s.ground_range_m();
+  // A flight ended by the time limit (or a failure) before its apogee or impact: the values
+  // below are then the highest point so far and the state at the end of the run.
+  j["apogee_reached"] = apogee_reached(r);
+  j["impact_reached"] = impact_reached(r);
   j["apogee_m"] = s.apogee_m;
   j["apogee_above_launch_m"] = s.apogee_above_launch_m;
   j["apogee_time_s"] = s.apogee_time_s;
@@ -98,11 +118,13 @@ nlohmann::json summary_json(const Vehicle& v, const FlightResult& r) {
   j["initial_mass_kg"] = s.initial_mass_kg;
   j["final_mass_kg"] = s.final_mass_kg;
   j["propellant_loaded_kg"] = s.propellant_loaded_kg;
+  j["static_margin_launch_cal"] = s.launch_static_margin_cal;
   json stages = json::array();
   for (const auto& st : s.stages)
     stages.push_back({{"name", st.name}, {"failed", st.failed}, {"ignition_time_s", st.ignition_time_s},
                       {"burnout_time_s", opt(st.burnout_time_s)}, {"burnout_speed_mps", opt(st.burnout_speed_mps)},
-                      {"burnout_altitude_m", opt(st.burnout_altitude_m)}, {"burnout_mach", opt(st.burnout_mach)}});
+                      {"burnout_altitude_m", opt(st.burnout_altitude_m)}, {"burnout_mach", opt(st.burnout_mach)},
+                      {"burnout_static_margin_cal", opt(st.burnout_static_margin_cal)}});
   j["stages"] = stages;
   const auto& st = r.integration.stats;
   j["solver_statistics"] = {{"steps", st.steps}, {"rhs_evals", st.rhs_evals},
@@ -111,18 +133,30 @@ nlohmann::json summary_json(const Vehicle& v, const FlightResult& r) {
                             {"nonlinear_convergence_failures", st.nonlinear_convergence_failures},
                             {"root_evals", st.root_evals}, {"restarts", st.restarts},
                             {"wall_time_s", st.wall_time_s}, {"max_projection", st.max_projection}};
-  j["warnings"] = r.warnings;
+  std::vector<std::string> warnings = sanity_warnings(v);  // printed at load time by `balsim run`
+  warnings.insert(warnings.end(), r.warnings.begin(), r.warnings.end());
+  j["warnings"] = warnings;
   return j;
 }
 
 std::string summary_text(const Vehicle& v, const FlightResult& r) {
   const auto& s = r.summary;
   std::string t = fmt::format("balsim: {} — status {}{}\n", v.name, s.status, s.message.empty() ? "" : " (" + s.message + ")");
+  const bool impact = impact_reached(r);
+  if (!impact)
+    t += fmt::format("  impact           NOT REACHED: the run ended at t = {:.4f} s ({}); range, time and speed\n"
+                     "                   below are at that time, not at impact\n",
+                     s.flight_time_s, s.status == "time_limit" ? "time limit t_stop_s" : s.status);
   t += fmt::format("  range (x_I)      {:14.4f} m      cross range (y_I) {:10.4f} m   ground range {:.4f} m\n",
-                   s.range_m, s.cross_range_m, std::hypot(s.range_m, s.cross_range_m));
-  t += fmt::format("  apogee           {:14.4f} m ASL  ({:.4f} m above launch) at {:.4f} s\n", s.apogee_m,
-                   s.apogee_above_launch_m, s.apogee_time_s);
-  t += fmt::format("  flight time      {:14.4f} s      impact speed {:11.4f} m/s\n", s.flight_time_s, s.impact_speed_mps);
+                   s.range_m, s.cross_range_m, s.ground_range_m());
+  if (apogee_reached(r))
+    t += fmt::format("  apogee           {:14.4f} m ASL  ({:.4f} m above launch) at {:.4f} s\n", s.apogee_m,
+                     s.apogee_above_launch_m, s.apogee_time_s);
+  else
+    t += fmt::format("  apogee           NOT REACHED: highest so far {:.4f} m ASL ({:.4f} m above launch) at {:.4f} s\n",
+                     s.apogee_m, s.apogee_above_launch_m, s.apogee_time_s);
+  t += fmt::format("  {} {:14.4f} s      {} {:11.4f} m/s\n", impact ? "flight time     " : "time at the end ",
+                   s.flight_time_s, impact ? "impact speed" : "speed then  ", s.impact_speed_mps);
   t += fmt::format("  max Mach         {:14.4f}        at {:.4f} s\n", s.max_mach, s.max_mach_time_s);
   t += fmt::format("  max dyn pressure {:14.1f} Pa     at {:.4f} s\n", s.max_qbar_pa, s.max_qbar_time_s);
   if (s.rail_exit_time_s)
@@ -137,6 +171,10 @@ std::string summary_text(const Vehicle& v, const FlightResult& r) {
   }
   t += fmt::format("  mass             {:.6f} kg → {:.6f} kg (propellant loaded {:.6f} kg)\n", s.initial_mass_kg,
                    s.final_mass_kg, s.propellant_loaded_kg);
+  t += fmt::format("  static margin    {:14.3f} cal  at launch", s.launch_static_margin_cal);
+  for (const auto& st : s.stages)
+    if (st.burnout_static_margin_cal) t += fmt::format(", {:.3f} at {} burnout", *st.burnout_static_margin_cal, st.name);
+  t += " ((x_cp - x_cg)/b; > 0 stable)\n";
   const auto& st = r.integration.stats;
   t += fmt::format("  solver: {} steps, {} rhs evaluations, {} error-test failures, {} restarts, {:.3f} ms\n",
                    st.steps, st.rhs_evals, st.error_test_failures, st.restarts, st.wall_time_s * 1e3);

@@ -1,5 +1,6 @@
 // balsim — YAML vehicle file → Vehicle (docs/vehicle-format.md).
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
@@ -67,7 +68,7 @@ void read_launch(MapReader& top, LaunchSpec& l) {
 
 void read_environment(MapReader& top, Vehicle& v) {
   auto m = top.map("environment", {"atmosphere", "atmosphere_deviations", "gravity", "g0_mps2",
-                                   "earth_radius_m", "wind"}, false);
+                                   "earth_radius_m", "wind", "wind_from"}, false);
   if (!m) return;
   v.atmosphere.model = static_cast<AtmosphereModel>(m->choice("atmosphere", {"us1976", "legacy1962"}, 0));
   for (const auto& r : m->rows("atmosphere_deviations", {"alt_m", "dT_pct", "dp_pct"}, 0)) {
@@ -83,6 +84,18 @@ void read_environment(MapReader& top, Vehicle& v) {
     v.wind.w1_mps.push_back(r[1]);
     v.wind.w2_mps.push_back(r[2]);
     v.wind.w3_mps.push_back(r[3]);
+  }
+  // The meteorological form: the direction the wind blows FROM, measured as azimuth_deg is (from
+  // +x_I toward +y_I, clockwise seen from above), and its speed; horizontal. The air moves toward
+  // from_deg + 180°: W1 = −speed·cos(from), W2 = −speed·sin(from), W3 = 0 (docs/vehicle-format.md).
+  if (m->has("wind_from") && !v.wind.alt_m.empty())
+    m->fail("wind_from", "both wind and wind_from are given; expected one of them");
+  for (const auto& r : m->rows("wind_from", {"alt_m", "from_deg", "speed_mps"}, 0)) {
+    const double from = deg_to_rad(r[1]);
+    v.wind.alt_m.push_back(r[0]);
+    v.wind.w1_mps.push_back(-r[2] * std::cos(from));
+    v.wind.w2_mps.push_back(-r[2] * std::sin(from));
+    v.wind.w3_mps.push_back(0.0);
   }
 }
 

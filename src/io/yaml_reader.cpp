@@ -1,6 +1,8 @@
 // balsim — internal: checked reading of YAML mappings (see yaml_reader.hpp).
 #include "yaml_reader.hpp"
 
+#include <string_view>
+
 #include <algorithm>
 #include <cmath>
 
@@ -53,7 +55,35 @@ std::string kind(const YAML::Node& n) {
 }
 }  // namespace
 
+namespace {
+
+/// Is `word` an abbreviation of `key` by its '_'-separated parts: a non-empty prefix of the
+/// first part, then a prefix (possibly empty) of each following part, in order? "cna" →
+/// "cn_alpha", "xcp" → "xcp_m", "refd" → "reference_diameter_m".
+bool abbreviates(std::string_view word, std::string_view key, bool first = true) {
+  if (word.empty()) return !first;
+  const std::size_t end = std::min(key.find('_'), key.size());
+  const std::string_view part = key.substr(0, end);
+  const std::string_view rest = end < key.size() ? key.substr(end + 1) : std::string_view();
+  for (std::size_t n = std::min(part.size(), word.size()); n + 1 > (first ? 1u : 0u); --n) {
+    if (word.substr(0, n) != part.substr(0, n)) continue;
+    if (n == word.size()) return true;
+    if (!rest.empty() && abbreviates(word.substr(n), rest, false)) return true;
+    if (n == 0) break;
+  }
+  return false;
+}
+
+}  // namespace
+
 std::string closest(const std::string& word, const std::vector<std::string>& candidates) {
+  // An abbreviation by parts beats spelling distance ("cna" is cn_alpha, not cd); the shortest
+  // such key when several are.
+  std::string abbrev;
+  for (const auto& c : candidates)
+    if (c != word && c.find('_') != std::string::npos && abbreviates(word, c) && (abbrev.empty() || c.size() < abbrev.size()))
+      abbrev = c;
+  if (!abbrev.empty()) return abbrev;
   std::string best;
   std::size_t best_d = std::max<std::size_t>(2, word.size() / 3) + 1;
   for (const auto& c : candidates) {

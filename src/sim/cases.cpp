@@ -88,11 +88,13 @@ std::string csv_field(const std::string& s) {
 
 std::string cases_csv(const std::vector<CaseOutcome>& rows) {
   std::string s =
-      "case,status,range [m],apogee [m],flight_time [s],apogee_time [s],max_mach [-],max_qbar [Pa]\n";
+      "case,status,range [m],apogee [m],flight_time [s],apogee_time [s],max_mach [-],max_qbar [Pa],"
+      "cross_range [m],ground_range [m]\n";
   for (const auto& r : rows) {
     const FlightSummary& m = r.summary;
-    s += fmt::format("{},{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}\n", csv_field(r.name), m.status,
-                     m.range_m, m.apogee_m, m.flight_time_s, m.apogee_time_s, m.max_mach, m.max_qbar_pa);
+    s += fmt::format("{},{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}\n", csv_field(r.name),
+                     m.status, m.range_m, m.apogee_m, m.flight_time_s, m.apogee_time_s, m.max_mach, m.max_qbar_pa,
+                     m.cross_range_m, m.ground_range_m());
   }
   return s;
 }
@@ -102,17 +104,19 @@ std::string outab_text(const std::vector<CaseOutcome>& rows, UnitSystem u) {
   for (const auto& r : rows) w = std::max(w, r.name.size());
   const int nw = static_cast<int>(w);
   std::string s = fmt::format("SUMMARY TABLE (OUTAB), {} units; range = x_I downrange of the launch point, "
-                              "apogee above sea level\n",
+                              "cross range = y_I, ground range = their hypotenuse; apogee above sea level\n",
                               unit_system_name(u));
-  s += fmt::format("{:<{}} {:>12} {:>12} {:>12} {:>10} {:>9} {:>13}  {}\n", "CASE", nw, "RANGE", "APOGEE",
-                   "FLIGHT-TIME", "T-APOGEE", "MAX.MACH", "MAX.DYN.PRES", "STATUS");
-  s += fmt::format("{:<{}} {:>12} {:>12} {:>12} {:>10} {:>9} {:>13}\n", "", nw, unit_label(Dimension::Length, u),
-                   unit_label(Dimension::Length, u), "(SEC)", "(SEC)", "(-)", unit_label(Dimension::Pressure, u));
+  const std::string len = unit_label(Dimension::Length, u);
+  s += fmt::format("{:<{}} {:>12} {:>12} {:>12} {:>10} {:>9} {:>13} {:>10} {:>12}  {}\n", "CASE", nw, "RANGE",
+                   "APOGEE", "FLIGHT-TIME", "T-APOGEE", "MAX.MACH", "MAX.DYN.PRES", "CROSS-R", "GROUND-R", "STATUS");
+  s += fmt::format("{:<{}} {:>12} {:>12} {:>12} {:>10} {:>9} {:>13} {:>10} {:>12}\n", "", nw, len, len, "(SEC)",
+                   "(SEC)", "(-)", unit_label(Dimension::Pressure, u), len, len);
   for (const auto& r : rows) {
     const FlightSummary& m = r.summary;
-    s += fmt::format("{:<{}} {:>12.1f} {:>12.1f} {:>12.3f} {:>10.3f} {:>9.4f} {:>13.1f}  {}\n", r.name, nw,
-                     to_units(m.range_m, Dimension::Length, u), to_units(m.apogee_m, Dimension::Length, u),
+    s += fmt::format("{:<{}} {:>12.1f} {:>12.1f} {:>12.3f} {:>10.3f} {:>9.4f} {:>13.1f} {:>10.1f} {:>12.1f}  {}\n",
+                     r.name, nw, to_units(m.range_m, Dimension::Length, u), to_units(m.apogee_m, Dimension::Length, u),
                      m.flight_time_s, m.apogee_time_s, m.max_mach, to_units(m.max_qbar_pa, Dimension::Pressure, u),
+                     to_units(m.cross_range_m, Dimension::Length, u), to_units(m.ground_range_m(), Dimension::Length, u),
                      m.status);
   }
   return s;

@@ -187,24 +187,31 @@ void apply_error_estimates(nlohmann::json& j, const ErrorEstimateReport& rep) {
       {"description", rep.plan.description},
       {"factor", rep.plan.factor},
       {"formula", "error_estimate = max(factor * |value - value_check|, 4 * eps * |value|)"},
-      {"scope", "integration error only (not the model's); every estimated quantity K is {\"value\", "
-                "\"error_estimate\"} in the same unit"},
+      {"scope", "integration error only (not the model's); estimates: the estimated error of every summary "
+                "quantity K at the same key path as K (stages by index), in K's unit; the values themselves stay "
+                "where they are, unchanged"},
       {"check_settings", settings},
       {"check_status", rep.check_status},
       {"check_solver_statistics", {{"steps", st.steps}, {"rhs_evals", st.rhs_evals}, {"wall_time_s", st.wall_time_s}}},
       {"note", rep.note}};
   if (!rep.available) return;
-  for (const auto& q : rep.quantities) {
-    json* slot = nullptr;
-    if (q.stage) {
-      if (!j.contains("stages") || *q.stage >= j["stages"].size()) continue;
-      slot = &j["stages"][*q.stage][q.key];
-    } else {
-      slot = &j[q.key];
-    }
-    const json value = slot->is_number() ? *slot : json(q.value);
-    *slot = {{"value", value}, {"error_estimate", q.error_estimate}};
+  // The summary keeps its shape (scripts read the same keys with or without --error-estimate);
+  // the estimates mirror it: error_estimate.estimates.K, error_estimate.estimates.stages[i].K.
+  json est = json::object();
+  const std::size_t n_stages = j.contains("stages") ? j["stages"].size() : 0;
+  if (n_stages > 0) {
+    est["stages"] = json::array();
+    for (std::size_t i = 0; i < n_stages; ++i) est["stages"].push_back({{"name", j["stages"][i].value("name", "")}});
   }
+  for (const auto& q : rep.quantities) {
+    if (q.stage) {
+      if (*q.stage >= n_stages) continue;
+      est["stages"][*q.stage][q.key] = q.error_estimate;
+    } else {
+      est[q.key] = q.error_estimate;
+    }
+  }
+  j["error_estimate"]["estimates"] = est;
 }
 
 std::string error_estimate_text(const ErrorEstimateReport& rep) {

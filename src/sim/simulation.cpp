@@ -10,6 +10,7 @@
 #include "balsim/error.hpp"
 #include "balsim/integrators/integrator.hpp"
 #include "balsim/legacy/legacy_loop.hpp"
+#include "balsim/sim/sanity.hpp"
 
 namespace balsim {
 
@@ -263,10 +264,14 @@ FlightResult simulate(const SixDof& sys, const RunOptions& opt) {
             st.burnout_speed_mps = speed(fp);
             st.burnout_altitude_m = fp.altitude_m;
             st.burnout_mach = fp.aero.mach;
+            st.burnout_static_margin_cal = static_margin_calibres(fp.aero.xcp_m, fp.mass.cg_R.x(), v.aero.ref_diameter_m);
           }
       }
     }
-    if (r.kind == RecordKind::Initial) sum.initial_mass_kg = fp.mass.mass_kg;
+    if (r.kind == RecordKind::Initial) {
+      sum.initial_mass_kg = fp.mass.mass_kg;
+      sum.launch_static_margin_cal = static_margin_calibres(fp.aero.xcp_m, fp.mass.cg_R.x(), v.aero.ref_diameter_m);
+    }
     if (r.kind == RecordKind::Final) fill_final(fp, r.t);
   };
   for (std::size_t i = 0; i < v.stages.size(); ++i) {

@@ -38,7 +38,22 @@ double golden_max(const std::function<double(double)>& f, double& a, double& b, 
   return fc >= fd ? c : d;
 }
 
+/// Evaluations of f by golden_max on an interval of width w until it is at most tol.
+int golden_evaluations(double w, double tol) {
+  const double g = (std::sqrt(5.0) - 1.0) / 2.0;
+  int n = 2;
+  for (; w > tol; w *= g) ++n;
+  return n;
+}
+
 }  // namespace
+
+int envelope_flights(const Vehicle& nominal, const EnvelopeOptions& o) {
+  const double span = o.elevation_hi_deg - o.elevation_lo_deg;
+  int n = 1 + golden_evaluations(span, o.tolerance_deg) + 1;  // nominal, elevation search, max_range
+  if (!nominal.wind.alt_m.empty()) n += 24 + golden_evaluations(30.0, o.tolerance_deg) + golden_evaluations(span, o.tolerance_deg);
+  return n + 5 * static_cast<int>(nominal.stages.size());
+}
 
 Envelope find_envelope(const Vehicle& nominal, const FlightEngine& engine, const EnvelopeOptions& o) {
   Envelope env;
@@ -46,11 +61,14 @@ Envelope find_envelope(const Vehicle& nominal, const FlightEngine& engine, const
     Vehicle v = nominal;
     v.launch.theta0_rad = deg_to_rad(el_deg);
     v.launch.psi0_rad = deg_to_rad(az_deg);
+    Outcome out = engine.fly(v);
     ++env.flights;
-    return engine.fly(v);
+    if (o.on_flight) o.on_flight(env.flights + 1);  // + the nominal
+    return out;
   };
   const auto range = [](const Outcome& r) { return r.ok() ? r.ground_range_m : -1.0; };
   env.nominal = {"nominal", nominal.launch.theta0_rad * kDeg, nominal.launch.psi0_rad * kDeg, engine.fly(nominal)};
+  if (o.on_flight) o.on_flight(1);
   double az = nominal.launch.psi0_rad * kDeg;
   double lo = o.elevation_lo_deg, hi = o.elevation_hi_deg;
   double el = golden_max([&](double e) { return range(fly_at(e, az)); }, lo, hi, o.tolerance_deg);
@@ -93,6 +111,7 @@ Envelope find_envelope(const Vehicle& nominal, const FlightEngine& engine, const
         c.outcome.reason = e.what();
       }
       ++env.flights;
+      if (o.on_flight) o.on_flight(env.flights + 1);
       env.failures.push_back(std::move(c));
     }
   }

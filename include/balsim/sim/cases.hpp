@@ -61,8 +61,9 @@ struct CaseOutcome {
   FlightSummary summary;
 };
 
-/// cases.csv: case, status, range [m], apogee [m] (above sea level), flight time [s],
-/// apogee time [s], max Mach [-], max dynamic pressure [Pa]; full precision, SI.
+/// cases.csv: case, status, range [m] (x_I downrange), apogee [m] (above sea level), flight
+/// time [s], apogee time [s], max Mach [-], max dynamic pressure [Pa], cross range [m] (y_I),
+/// ground range [m] (hypot of the two); full precision, SI.
 std::string cases_csv(const std::vector<CaseOutcome>& rows);
 
 /// The OUTAB summary table as text, in `u` (units in the header).

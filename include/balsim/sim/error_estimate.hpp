@@ -75,9 +75,10 @@ struct ErrorEstimateReport {
 /// Runs the check run of plan_error_estimate(sys, opt) and compares with `primary`.
 ErrorEstimateReport estimate_run_errors(const SixDof& sys, const RunOptions& opt, const FlightResult& primary);
 
-/// summary.json with estimates: every estimated key K becomes {"value": v, "error_estimate": e}
-/// (also inside "stages"), and "error_estimate" describes the method, the check run's settings,
-/// status and statistics. Without --error-estimate summary.json is unchanged (plain numbers).
+/// summary.json with estimates: the summary keeps its shape and values; "error_estimate"
+/// describes the method, the check run's settings, status and statistics, and its "estimates"
+/// mirror the summary: estimates.K is the estimated error of K, estimates.stages[i].K of the
+/// stage's K (same unit). Without --error-estimate there is no "error_estimate" key.
 void apply_error_estimates(nlohmann::json& summary, const ErrorEstimateReport& rep);
 
 /// Terminal lines such as "  apogee              12200.9687 m ± 2e-06 m".

@@ -15,6 +15,7 @@
 // The time limit TSTOP ends the run with status "time_limit".
 #pragma once
 
+#include <cmath>
 #include <optional>
 #include <string>
 #include <vector>
@@ -79,6 +80,8 @@ struct StageSummary {
   bool failed = false;
   double ignition_time_s = 0.0;
   std::optional<double> burnout_time_s, burnout_speed_mps, burnout_altitude_m, burnout_mach;
+  /// (x_cp − x_cg)/b [calibres] just after burnout (sim/sanity.hpp; + = cp behind the cg).
+  std::optional<double> burnout_static_margin_cal;
 };
 
 /// Names of the terminal state events at the atmosphere's flight range (status "model_range").
@@ -102,10 +105,15 @@ struct FlightSummary {
   std::optional<double> rail_exit_time_s, rail_exit_speed_mps;
   std::optional<double> liftoff_time_s;
   double initial_mass_kg = 0.0, final_mass_kg = 0.0, propellant_loaded_kg = 0.0;
+  /// (x_cp − x_cg)/b [calibres] at t = 0 (the cp at the launch Mach, with the factors of the
+  /// motors burning then): + = the cp behind the cg, statically stable.
+  double launch_static_margin_cal = 0.0;
   std::vector<StageSummary> stages;
   /// Legacy loop: range_m (= final XI, XIO included), flight_time_s, apogee_m/_time_s (largest
   /// ALT at full steps), max_mach, max_qbar_pa (full steps) are the listing's own (OUTAB) values.
   bool listing_values = false;
+  /// Ground range [m]: the horizontal distance from the launch point, hypot(range_m, cross_range_m).
+  double ground_range_m() const { return std::hypot(range_m, cross_range_m); }
   /// The flight did not end normally ("model_range", "run_limit" or "solver_failure"): exit 3.
   bool failed() const { return status == "model_range" || status == "solver_failure" || status == "run_limit"; }
 };

@@ -9,6 +9,7 @@
 // about ½ R'' δ² of the maximum; the search reports the bracket it ended with.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -20,7 +21,12 @@ namespace balsim::studies {
 struct EnvelopeOptions {
   double elevation_lo_deg = 5.0, elevation_hi_deg = 89.0;
   double tolerance_deg = 0.02;  ///< final bracket width in elevation (and azimuth)
+  /// Called after every flight with the number flown so far (may be empty): progress lines.
+  std::function<void(int flights)> on_flight;
 };
+
+/// The number of flights find_envelope() flies for `nominal` (for a progress line's total).
+int envelope_flights(const Vehicle& nominal, const EnvelopeOptions& o);
 
 struct EnvelopeCase {
   std::string name;  ///< "max_range", "stages[1] no ignition", "stages[0] burnout at 25 %", ...
