@@ -160,7 +160,7 @@ class SolverFailure(RuntimeError):
       .def_readonly("events", &PyResult::events)
       .def_readonly("row_events", &PyResult::row_events)
       .def_readonly("status", &PyResult::status)
-      .def_property_readonly("ok", [](const PyResult& r) { return r.status != "solver_failure"; })
+      .def_property_readonly("ok", [](const PyResult& r) { return r.status != "solver_failure" && r.status != "run_limit"; })
       .def("__repr__", [](const PyResult& r) {
         return "<balsim.Result status=" + r.status + ", " + std::to_string(py::len(r.row_events)) + " rows>";
       });
