@@ -186,7 +186,8 @@ class SolverFailure(RuntimeError):
       [](const VehicleSpec& v, const std::string& integrator, const std::string& method, const py::object& rtol,
          const py::object& atol, const py::object& max_steps, const py::object& dt_burn, const py::object& dt_coast,
          bool align, const py::object& sample_dt, const py::object& t_stop, const std::string& formulation,
-         const std::string& attitude, bool raise_on_failure) {
+         const std::string& attitude, bool raise_on_failure, const py::object& step_budget,
+         const py::object& event_rows) {
         FlyOptions o;
         o.integrator = integrator;
         o.method = method;
@@ -200,6 +201,8 @@ class SolverFailure(RuntimeError):
         o.t_stop = opt<double>(t_stop);
         o.formulation = formulation;
         o.attitude = attitude;
+        o.step_budget = opt<long>(step_budget);
+        o.event_rows = opt<long>(event_rows);
         balsim::Flight f;
         {
           py::gil_scoped_release nogil;  // the flight touches no Python object
@@ -217,7 +220,8 @@ class SolverFailure(RuntimeError):
       py::arg("rtol") = py::none(), py::arg("atol") = py::none(), py::arg("max_steps") = py::none(),
       py::arg("dt_burn") = py::none(), py::arg("dt_coast") = py::none(), py::arg("align") = true,
       py::arg("sample_dt") = py::none(), py::arg("t_stop") = py::none(), py::arg("formulation") = "",
-      py::arg("attitude") = "", py::arg("raise_on_failure") = false,
+      py::arg("attitude") = "", py::arg("raise_on_failure") = false, py::arg("step_budget") = py::none(),
+      py::arg("event_rows") = py::none(),
       "Fly the vehicle with the options of `balsim run` (same names); returns a Result. The GIL is released "
       "during the flight.");
 

@@ -216,3 +216,13 @@ def test_first_flights_in_two_threads_do_not_deadlock():
             "[t.start() for t in ts]; [t.join() for t in ts]\n" % MK66)
     p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
     assert p.returncode == 0, p.stderr
+
+
+def test_run_budget_stops_a_flight_as_the_cli_does(tmp_path):
+    # --step-budget 500: robot9 needs about 11 000 steps, so the flight stops early; the module
+    # and the CLI stop at the same step with the same summary.
+    out = run_cli(tmp_path, ROBOT9, "--step-budget", "500", expect=3)
+    r = balsim.run(balsim.load(ROBOT9), step_budget=500)
+    assert r.status == "run_limit" and not r.ok
+    assert "step budget" in r.summary["message"]
+    assert_same_as_cli(r, out)
