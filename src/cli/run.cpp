@@ -68,10 +68,10 @@ void add_run_options(CLI::App& cmd, RunArgs& a) {
                  "cvode/erk: most steps between two output times (default 2000000, at most 1000000000)")
       ->check(number_range(1L, kMaxCvodeSteps));
   cmd.add_option("--step-budget", a.step_budget,
-                 "cvode/erk: most steps of the whole flight (default 10000000, about 100 s; a normal flight takes\n"
+                 "cvode/erk: most steps of the whole flight (default 10000000, about 20 s; a normal flight takes\n"
                  "1e3-1e5): a diverging flight ends with status run_limit, exit 3, its trajectory kept")
       ->check(number_range(1, 1e9));
-  cmd.add_option("--event-rows", a.event_rows, "most event rows of a flight (default 1000000; status run_limit beyond)")
+  cmd.add_option("--event-rows", a.event_rows, "most event rows of a flight (default 100000; status run_limit beyond)")
       ->check(number_range(1, 1e7));
   cmd.add_option("--dt-burn", a.dt_burn, "rk4 step while any motor burns [s] (DEL2; default from the vehicle file)")
       ->check(positive_number());

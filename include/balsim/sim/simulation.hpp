@@ -27,10 +27,11 @@
 namespace balsim {
 
 /// Default bounds on one flight's work (RunOptions::budget; docs/vehicle-format.md, "Run
-/// limits"): 10 million CVODE/ERK steps (about 100 s on one core; a normal flight takes 1e3–1e5)
-/// and 1 million event rows (a normal flight records tens).
+/// limits"): 10 million CVODE/ERK steps (about 20 s of CPU; a normal flight takes 1e3–1e5) and
+/// 100 000 event rows (about 220 MB in memory; a normal flight records tens, a diverging one
+/// hundreds of max_mach/max_qbar rows per second of flight).
 inline constexpr long kDefaultStepBudget = 10000000;
-inline constexpr std::size_t kDefaultEventRows = 1000000;
+inline constexpr std::size_t kDefaultEventRows = 100000;
 
 struct RunOptions {
   IntegratorKind integrator = IntegratorKind::Cvode;
