@@ -270,20 +270,25 @@ class SolverFailure(RuntimeError):
   m.def(
       "montecarlo",
       [](const VehicleSpec& v, long samples, std::uint64_t seed, int threads, const std::string& dispersions,
-         const std::string& integrator, const py::object& rtol, const py::object& atol, double confidence) {
+         const std::string& integrator, const std::string& accuracy, const std::string& erk_table,
+         const py::object& rtol, const py::object& atol, double confidence) {
         namespace st = balsim::studies;
         if (samples <= 0) throw balsim::InputError("samples", "must be > 0 (got " + std::to_string(samples) + ")");
-        if (integrator != "cvode" && integrator != "rk4")
-          throw balsim::InputError("integrator", "got '" + integrator + "'; expected cvode or rk4");
+        if (integrator != "erk" && integrator != "cvode" && integrator != "rk4")
+          throw balsim::InputError("integrator", "got '" + integrator + "'; expected erk, cvode or rk4");
         if (!(confidence >= 0.5 && confidence <= 0.9999))
           throw balsim::InputError("confidence", "must be between 0.5 and 0.9999");
         st::Study s;  // as `balsim montecarlo` builds it (src/cli/montecarlo.cpp)
         s.nominal = v.vehicle();
         const auto [text, source] = dispersion_text(v, dispersions);
         s.spec = balsim::parse_dispersions(text, source, s.nominal);
-        s.run.integrator = integrator == "rk4" ? balsim::IntegratorKind::Rk4 : balsim::IntegratorKind::Cvode;
-        s.run.cvode.rtol = rtol.is_none() ? st::kStudyRtol : rtol.cast<double>();
-        s.run.cvode.atol = atol.is_none() ? st::kStudyAtol : atol.cast<double>();
+        st::StudyIntegrator si;
+        si.integrator = integrator;
+        si.accuracy = accuracy;
+        si.erk_table = erk_table;
+        si.rtol = opt<double>(rtol);
+        si.atol = opt<double>(atol);
+        s.run = st::study_run_options(si);
         s.seed = seed;
         s.samples = samples;
         s.formulation_note = st::resolve_formulation(s.nominal, s.spec);
@@ -294,12 +299,13 @@ class SolverFailure(RuntimeError):
         {
           py::gil_scoped_release nogil;
           csv = st::fly_samples(s, n);
-          stats = st::montecarlo_stats(csv, s, confidence, integrator);
+          stats = st::montecarlo_stats(csv, s, confidence, st::study_settings_json(si, s.run));
         }
         return montecarlo_result(csv, stats);
       },
       py::arg("vehicle"), py::kw_only(), py::arg("samples"), py::arg("seed") = 1, py::arg("threads") = 0,
-      py::arg("dispersions") = "", py::arg("integrator") = "cvode", py::arg("rtol") = py::none(),
+      py::arg("dispersions") = "", py::arg("integrator") = "erk", py::arg("accuracy") = "dispersion",
+      py::arg("erk_table") = "cash-karp-6-4-5", py::arg("rtol") = py::none(),
       py::arg("atol") = py::none(), py::arg("confidence") = 0.95,
       "The Monte Carlo study of `balsim montecarlo` (same defaults, same samples and statistics, bit for bit) "
       "in memory: a dict with 'samples' (column name -> NumPy array), 'status', 'reason' (lists), 'stats' "

@@ -141,7 +141,7 @@ int cmd_montecarlo(const McArgs& a) {
   for (const auto& l : j.lines) text += l + "\n";
   write_file_atomic(csv, text);
 
-  nlohmann::json stats = montecarlo_stats(text, st, a.confidence, a.in.integrator);
+  nlohmann::json stats = montecarlo_stats(text, st, a.confidence, study_settings_json(a.in, st.run));
   if (a.method == "linear") {
     const FlightEngine engine(st.run, st.nominal.launch.psi0_rad);
     const LinearStudy lin = linear_study(st, engine);

@@ -7,6 +7,8 @@
 #include "balsim/cli/commands.hpp"
 #include "option_checks.hpp"
 #include "balsim/error.hpp"
+#include "balsim/integrators/accuracy.hpp"
+#include "balsim/integrators/erk_integrator.hpp"
 #include "balsim/io/dispersion_yaml.hpp"
 #include "balsim/io/vehicle_yaml.hpp"
 #include "balsim/studies/montecarlo.hpp"
@@ -18,10 +20,17 @@ namespace fs = std::filesystem;
 void add_study_options(CLI::App& cmd, StudyInput& in) {
   cmd.add_option("vehicle", in.vehicle, "Vehicle file (.yaml), normally with a `dispersions:` section")->required();
   cmd.add_option("--dispersions", in.dispersions, "a YAML file whose `dispersions:` section is used instead");
-  cmd.add_option("--integrator", in.integrator, "cvode (default) | rk4")->check(CLI::IsMember({"cvode", "rk4"}));
-  cmd.add_option("--rtol", in.rtol, "CVODE relative tolerance (default 1e-8: impact error < 1 m, docs/dispersion.md)")
+  cmd.add_option("--integrator", in.integrator, "erk (default) | cvode | rk4")
+      ->check(CLI::IsMember({"erk", "cvode", "rk4"}));
+  cmd.add_option("--accuracy", in.accuracy,
+                 "cvode/erk tolerance preset (default dispersion: impact error <= 1 m | reference | extreme; "
+                 "docs/integrators.md)")
+      ->check(CLI::IsMember({"dispersion", "reference", "extreme"}));
+  cmd.add_option("--erk-table", in.erk_table, "erk: the embedded table (default cash-karp-6-4-5, docs/dispersion.md)")
+      ->check(CLI::IsMember(erk_table_names()));
+  cmd.add_option("--rtol", in.rtol, "cvode/erk relative tolerance (overrides --accuracy)")->check(positive_number());
+  cmd.add_option("--atol", in.atol, "cvode/erk absolute tolerance, SI units, every component (overrides --accuracy)")
       ->check(positive_number());
-  cmd.add_option("--atol", in.atol, "CVODE absolute tolerance (default 1e-6)")->check(positive_number());
   cmd.add_option("--dt-burn", in.dt_burn, "rk4 step while a motor burns [s]")->check(positive_number());
   cmd.add_option("--dt-coast", in.dt_coast, "rk4 step otherwise [s]")->check(positive_number());
   cmd.add_flag("--no-plots", in.no_plots, "do not run the plot script");
@@ -40,15 +49,24 @@ LoadedStudy load_study(const StudyInput& in) {
   s.nominal = f.vehicle;
   const std::string dtext = in.dispersions.empty() ? text : read_text_file(in.dispersions);
   s.spec = parse_dispersions(dtext, in.dispersions.empty() ? in.vehicle : in.dispersions, s.nominal);
-  s.run.integrator = in.integrator == "rk4" ? IntegratorKind::Rk4 : IntegratorKind::Cvode;
-  s.run.cvode.rtol = in.rtol.value_or(studies::kStudyRtol);  // docs/dispersion.md, "Integrator settings"
-  s.run.cvode.atol = in.atol.value_or(studies::kStudyAtol);
-  if (in.dt_burn) s.run.rk4.dt_burn = *in.dt_burn;
-  if (in.dt_coast) s.run.rk4.dt_coast = *in.dt_coast;
-  s.fingerprint = text + "\n--\n" + dtext + "\n--\n" +
-                  fmt::format("{} rtol={:.17g} atol={:.17g} dt_burn={:.17g} dt_coast={:.17g}", in.integrator,
-                              s.run.cvode.rtol, s.run.cvode.atol, s.run.rk4.dt_burn, s.run.rk4.dt_coast);
+  s.run = study_run_options(in);
+  s.fingerprint = text + "\n--\n" + dtext + "\n--\n" + study_settings_json(in, s.run).dump() +
+                  fmt::format(" dt_burn={:.17g} dt_coast={:.17g}", s.run.rk4.dt_burn, s.run.rk4.dt_coast);
   return s;
+}
+
+namespace {
+
+studies::StudyIntegrator study_integrator(const StudyInput& in) {
+  return {in.integrator, in.accuracy, in.erk_table, in.rtol, in.atol, in.dt_burn, in.dt_coast};
+}
+
+}  // namespace
+
+RunOptions study_run_options(const StudyInput& in) { return studies::study_run_options(study_integrator(in)); }
+
+nlohmann::json study_settings_json(const StudyInput& in, const RunOptions& run) {
+  return studies::study_settings_json(study_integrator(in), run);
 }
 
 std::string footprint_script(const StudyInput& in) {

@@ -162,13 +162,12 @@ json study_stats(const SampleTable& t, const Study& s, const Outcome& nominal, d
   return j;
 }
 
-json montecarlo_stats(const std::string& samples_csv, const Study& s, double confidence,
-                      const std::string& integrator) {
+json montecarlo_stats(const std::string& samples_csv, const Study& s, double confidence, const json& settings) {
   const FlightEngine engine(s.run, s.nominal.launch.psi0_rad);
   const Outcome nominal = engine.fly(s.nominal);
   json stats = study_stats(parse_samples(samples_csv), s, nominal, confidence);
   // No thread or rank count: the files do not depend on them.
-  stats["settings"] = {{"integrator", integrator}, {"rtol", s.run.cvode.rtol}, {"atol", s.run.cvode.atol}};
+  stats["settings"] = settings;
   return stats;
 }
 

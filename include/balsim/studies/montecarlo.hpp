@@ -12,8 +12,11 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "balsim/model/vehicle.hpp"
 #include "balsim/sim/simulation.hpp"
@@ -31,11 +34,19 @@ struct Study {
   std::string formulation_note;  ///< non-empty when the formulation was changed (see fly_nominal)
 };
 
-/// The study's integrator defaults (docs/dispersion.md, "Integrator settings"): rtol 1e-8,
-/// atol 1e-6 keep the robot9 and Mk66 impact points within 1 m of rtol 1e-12
-/// (bench/bench_montecarlo.cpp measures it).
-inline constexpr double kStudyRtol = 1e-8;
-inline constexpr double kStudyAtol = 1e-6;
+/// The integrator of every flight of a study, as the options of `balsim montecarlo` and
+/// `balsim envelope` (and balsim.montecarlo() in Python) give it; the defaults are the study
+/// defaults of docs/dispersion.md, "Integrator settings".
+struct StudyIntegrator {
+  std::string integrator = "erk";       ///< erk | cvode | rk4
+  std::string accuracy = "dispersion";  ///< cvode/erk preset (integrators/accuracy.hpp)
+  std::string erk_table = "cash-karp-6-4-5";
+  std::optional<double> rtol, atol, dt_burn, dt_coast;  ///< override the preset / the file's steps
+};
+/// The integrator settings of those options (InputError for an unknown preset or table).
+RunOptions study_run_options(const StudyIntegrator& in);
+/// Those settings as stats.json's "settings" (integrator, accuracy, table, rtol, atol, atol_groups).
+nlohmann::json study_settings_json(const StudyIntegrator& in, const RunOptions& run);
 
 /// Throws InputError (located at the section) when the spec disperses nothing.
 void check_something_dispersed(const DispersionSpec& spec);
