@@ -16,6 +16,10 @@ find_package(Boost REQUIRED COMPONENTS unit_test_framework)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(fmt REQUIRED)
+# GeographicLib (Debian libgeographiclib-dev): geodetic conversions, normal gravity and geodesics
+# of the WGS-84 Earth (physics/earth.hpp). Debian ships its Find module, not a config file.
+list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
+find_package(GeographicLib REQUIRED)
 include(GNUInstallDirs)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
@@ -48,6 +52,8 @@ target_include_directories(balsim_core PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_D
                                               $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(balsim_core PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json fmt::fmt
                       PRIVATE SUNDIALS::cvode SUNDIALS::arkode SUNDIALS::nvecserial)
+target_include_directories(balsim_core PRIVATE ${GeographicLib_INCLUDE_DIRS})
+target_link_libraries(balsim_core PRIVATE ${GeographicLib_LIBRARIES})
 # Position-independent so that the Python module (python/) can link it; installed as balsim::balsim.
 set_target_properties(balsim_core PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME balsim OUTPUT_NAME balsim)
 

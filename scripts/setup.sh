@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.."
 
 PKGS=(build-essential cmake pkg-config
       libsundials-dev libeigen3-dev libyaml-cpp-dev libboost-test-dev
-      libcli11-dev nlohmann-json3-dev libfmt-dev libbenchmark-dev
+      libcli11-dev nlohmann-json3-dev libfmt-dev libbenchmark-dev libgeographiclib-dev
       python3-matplotlib python3-numpy
       librandom123-dev libopenmpi-dev openmpi-bin
       python3-dev pybind11-dev python3-pytest

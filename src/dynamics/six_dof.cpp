@@ -30,6 +30,7 @@ SixDof::SixDof(const Vehicle& v)
       layout_(StateLayout::make(v.sim.attitude, v.sim.formulation, v.stages.size())),
       atmosphere_(v.atmosphere, v.listing),
       gravity_(v.gravity),
+      earth_(v.earth, v.gravity, v.launch),
       wind_(v.wind, v.listing),
       aero_(v.aero, v.listing) {
   validate(vehicle_);
@@ -193,8 +194,10 @@ void SixDof::evaluate_impl(double t, ConstVec y, const Branch& branch, FlightPoi
   fp.v_B = rolled ? Vec3(L_BF * v_F) : v_F;
   fp.w_B = rolled ? Vec3(L_BF * w_F) : w_F;  // non-rolling: ω_body = (p, q', r') in F_B' components, rotated to F_B
   fp.v_I = L_FI.transpose() * v_F;                                           // (2.3,18)–(2.3,19)
-  fp.altitude_m = vehicle_.launch.altitude_m - fp.r_I.z();
-  fp.height_m = -fp.r_I.z();
+  earth_.heights(fp.r_I, fp.earth);                                          // flat: h_ASL(0) − z_I
+  fp.altitude_m = fp.earth.altitude_m;
+  fp.height_m = fp.earth.height_m;
+  fp.hdot_mps = earth_.climb_rate(fp.earth, fp.v_I);
   fp.rail_s_m = rail_distance(vehicle_.launch, fp.r_I);
 
   // --- environment (2.8), (2.9) ---
@@ -202,8 +205,13 @@ void SixDof::evaluate_impl(double t, ConstVec y, const Branch& branch, FlightPoi
   // terminal event "model_range" ends the flight there (docs/models/flight-limits.md). The 1983
   // loop (terms supplied) keeps the model's own OutOfModelRange.
   fp.atm = atmosphere_.at(supplied == nullptr ? atmosphere_.clamp_to_flight_range(fp.altitude_m) : fp.altitude_m);
-  fp.gravity_mps2 = gravity_.at(fp.altitude_m);
-  fp.wind_I = wind_.at_I(fp.altitude_m);
+  if (earth_.flat()) {
+    fp.gravity_mps2 = gravity_.at(fp.altitude_m);
+    fp.wind_I = wind_.at_I(fp.altitude_m);
+  } else {
+    fp.gravity_mps2 = fp.earth.gravity_I.norm();
+    fp.wind_I = fp.earth.L_IN * wind_.at_I(fp.altitude_m);  // the wind profile is local NED
+  }
   fp.airspeed_B = airspeed_B(fp.L_BI, fp.v_B, fp.wind_I);                    // (2.8,1), (2.4,4)
 
   // --- propulsion flows, mass properties (2.5), thrust (2.6, A2) ---
@@ -232,17 +240,28 @@ void SixDof::evaluate_impl(double t, ConstVec y, const Branch& branch, FlightPoi
   aero_.evaluate(ai, fp.aero);
 
   const double m = fp.mass.mass_kg;
-  const Vec3 g_B = fp.L_BI.col(2) * fp.gravity_mps2;                         // L_BI (0, 0, g)ᵀ
+  const Vec3 g_B = earth_.flat() ? Vec3(fp.L_BI.col(2) * fp.gravity_mps2)    // L_BI (0, 0, g)ᵀ
+                                 : Vec3(fp.L_BI * fp.earth.gravity_I);
   fp.force_B = fp.aero.force_B + fp.thrust.force_B + m * g_B;                // (2.3,9)
   fp.moment_B = fp.aero.moment_B + fp.thrust.moment_B;                       // (2.3,11)
 
   // --- equations of motion in F_F ---
   const Mat3 L_FB = L_BF.transpose();
-  const Vec3 F_F = rolled ? Vec3(L_FB * fp.force_B) : fp.force_B;
-  const Vec3 M_F = rolled ? Vec3(L_FB * fp.moment_B) : fp.moment_B;
+  Vec3 F_F = rolled ? Vec3(L_FB * fp.force_B) : fp.force_B;
+  Vec3 M_F = rolled ? Vec3(L_FB * fp.moment_B) : fp.moment_B;
   Vec3 vdot = Vec3::Zero(), wdot = Vec3::Zero();
   const Mat3& I = fp.mass.inertia_B;
   const Mat3& Id = fp.mass.inertia_dot_B;
+  // Rate of F_F relative to F_I (non-rolling: F_B' does not roll).
+  const Vec3 w_frame = nonrolling ? Vec3(0.0, w_F.y(), w_F.z()) : w_F;
+  if (!earth_.flat()) {
+    // Rotating Earth (header): the Coriolis force −2 m Ω × v and the moment ΔM of the Earth's
+    // rate in Euler's equations, both in F_F (the centrifugal term is inside g_I).
+    const Vec3 Om_F = L_FI * earth_.omega_I();
+    F_F += m * (L_FI * (-2.0 * earth_.omega_I().cross(fp.v_I)));
+    M_F += -Id * Om_F - (w_frame + Om_F).cross(I * (w_F + Om_F)) + w_frame.cross(I * w_F) +
+           I * w_frame.cross(Om_F);
+  }
   switch (form) {
     case Formulation::General: {
       vdot = F_F / m - w_F.cross(v_F);                                       // (2.3,16)
@@ -278,7 +297,6 @@ void SixDof::evaluate_impl(double t, ConstVec y, const Branch& branch, FlightPoi
   fp.udot_free = vdot.x();
   apply_rail_constraint(fp.mode, vdot, wdot);                                // (2.7,1)
   // cg acceleration in F_I: d/dt(L_IF v_F) = L_IF (v̇_F + ω_frame × v_F).
-  const Vec3 w_frame = nonrolling ? Vec3(0.0, w_F.y(), w_F.z()) : w_F;
   fp.accel_I = L_FI.transpose() * (vdot + w_frame.cross(v_F));
 
   if (ydot.empty()) return;

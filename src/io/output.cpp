@@ -79,6 +79,15 @@ nlohmann::json summary_json(const Vehicle& v, const FlightResult& r) {
   j["range_m"] = s.range_m;
   j["cross_range_m"] = s.cross_range_m;
   j["ground_range_m"] = std::hypot(s.range_m, s.cross_range_m);
+  if (s.geodetic) {  // rotating WGS-84 Earth (docs/earth.md)
+    constexpr double kDeg = 180.0 / 3.14159265358979323846;
+    j["earth"] = "wgs84";
+    j["impact_latitude_deg"] = s.geodetic->latitude_rad * kDeg;
+    j["impact_longitude_deg"] = s.geodetic->longitude_rad * kDeg;
+    j["impact_height_m"] = s.geodetic->height_m;
+    j["geodesic_range_m"] = s.geodetic->geodesic_range_m;
+    j["geodesic_azimuth_deg"] = s.geodetic->geodesic_azimuth_rad * kDeg;
+  }
   j["apogee_m"] = s.apogee_m;
   j["apogee_above_launch_m"] = s.apogee_above_launch_m;
   j["apogee_time_s"] = s.apogee_time_s;

@@ -46,10 +46,10 @@ void read_simulation(MapReader& top, SimulationSpec& s) {
   s.dt_coast_s = m->number("dt_coast_s", s.dt_coast_s, "a step [s]");
 }
 
-void read_launch(MapReader& top, LaunchSpec& l) {
+void read_launch(MapReader& top, LaunchSpec& l, EarthSpec& e) {
   auto m = top.map("launch", {"rail_length_m", "x_m", "y_m", "altitude_m", "u_mps", "v_mps",
                               "w_mps", "elevation_deg", "azimuth_deg", "roll_deg", "p_dps",
-                              "q_dps", "r_dps"}, true);
+                              "q_dps", "r_dps", "latitude_deg", "longitude_deg"}, true);
   l.rail_length_m = m->number("rail_length_m", 0.0, "a rail length [m]");
   l.x0_m = m->number("x_m", 0.0, "a position [m]");
   l.y0_m = m->number("y_m", 0.0, "a position [m]");
@@ -63,11 +63,14 @@ void read_launch(MapReader& top, LaunchSpec& l) {
   l.p0_radps = m->angle("p_dps", 0.0, "a roll rate [deg/s]");
   l.q0_radps = m->angle("q_dps", 0.0, "a pitch rate [deg/s]");
   l.r0_radps = m->angle("r_dps", 0.0, "a yaw rate [deg/s]");
+  // The launch site on the WGS-84 Earth (environment.earth: wgs84); ignored by the flat Earth.
+  e.latitude_rad = m->angle("latitude_deg", 0.0, "a geodetic latitude [deg]");
+  e.longitude_rad = m->angle("longitude_deg", 0.0, "a longitude [deg]");
 }
 
 void read_environment(MapReader& top, Vehicle& v) {
   auto m = top.map("environment", {"atmosphere", "atmosphere_deviations", "gravity", "g0_mps2",
-                                   "earth_radius_m", "wind"}, false);
+                                   "earth_radius_m", "wind", "earth", "earth_gravity", "j2"}, false);
   if (!m) return;
   v.atmosphere.model = static_cast<AtmosphereModel>(m->choice("atmosphere", {"us1976", "legacy1962"}, 0));
   for (const auto& r : m->rows("atmosphere_deviations", {"alt_m", "dT_pct", "dp_pct"}, 0)) {
@@ -78,6 +81,9 @@ void read_environment(MapReader& top, Vehicle& v) {
   v.gravity.model = static_cast<GravityModel>(m->choice("gravity", {"inverse_square", "constant"}, 0));
   v.gravity.g0_mps2 = m->number("g0_mps2", v.gravity.g0_mps2, "an acceleration [m/s^2]");
   v.gravity.r_earth_m = m->number("earth_radius_m", v.gravity.r_earth_m, "a radius [m]");
+  v.earth.model = static_cast<EarthModel>(m->choice("earth", {"flat", "wgs84"}, 0));
+  v.earth.gravity = static_cast<EarthGravity>(m->choice("earth_gravity", {"normal", "j2"}, 0));
+  v.earth.j2 = m->number("j2", v.earth.j2, "the J2 zonal coefficient [-]");
   for (const auto& r : m->rows("wind", {"alt_m", "w1_mps", "w2_mps", "w3_mps"}, 0)) {
     v.wind.alt_m.push_back(r[0]);
     v.wind.w1_mps.push_back(r[1]);
@@ -244,7 +250,7 @@ VehicleFile parse_vehicle_document(const YAML::Node& root, const std::string& so
   v.source = source_name;
   v.name = top.string("name", std::nullopt);
   read_simulation(top, v.sim);
-  read_launch(top, v.launch);
+  read_launch(top, v.launch, v.earth);
   read_environment(top, v);
   read_aero(top, v.aero);
   read_airframe(top, v);

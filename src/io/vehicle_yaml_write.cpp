@@ -126,6 +126,10 @@ void write_vehicle_yaml(const Vehicle& v, std::ostream& out, const std::string& 
   w.deg(2, "p_dps", l.p0_radps);
   w.deg(2, "q_dps", l.q0_radps);
   w.deg(2, "r_dps", l.r0_radps);
+  if (v.earth.model == EarthModel::Wgs84) {
+    w.deg(2, "latitude_deg", v.earth.latitude_rad);
+    w.deg(2, "longitude_deg", v.earth.longitude_rad);
+  }
 
   w.section("environment");
   w.line(2, "atmosphere", v.atmosphere.model == AtmosphereModel::US1976 ? "us1976" : "legacy1962");
@@ -134,6 +138,11 @@ void write_vehicle_yaml(const Vehicle& v, std::ostream& out, const std::string& 
   w.line(2, "gravity", v.gravity.model == GravityModel::InverseSquare ? "inverse_square" : "constant");
   w.num(2, "g0_mps2", v.gravity.g0_mps2);
   w.num(2, "earth_radius_m", v.gravity.r_earth_m);
+  if (v.earth.model == EarthModel::Wgs84) {  // written only when not the default flat Earth
+    w.line(2, "earth", "wgs84");
+    w.line(2, "earth_gravity", v.earth.gravity == EarthGravity::J2 ? "j2" : "normal");
+    w.num(2, "j2", v.earth.j2);
+  }
   w.rows(2, "wind", {&v.wind.alt_m, &v.wind.w1_mps, &v.wind.w2_mps, &v.wind.w3_mps});
 
   const AeroSpec& a = v.aero;

@@ -31,8 +31,11 @@ MaxRates max_rates(const SixDof& sys, const FlightPoint& fp) {
   const double V = air_I.norm();
   if (V == 0.0) return r;
   const AtmosphereGradient grad = sys.atmosphere().gradient(sys.atmosphere().clamp_to_flight_range(fp.altitude_m));
-  const Vec3 W_h = sys.wind().slope_I(fp.altitude_m);
-  const double hdot = -fp.v_I.z();
+  // The wind profile's slope, in F_I (rotating Earth: local NED turned to F_I; the turn of the
+  // local frame along the path is left out, a relative 1e-6 of W_h per km flown).
+  const Vec3 W_h = sys.earth().flat() ? sys.wind().slope_I(fp.altitude_m)
+                                      : Vec3(fp.earth.L_IN * sys.wind().slope_I(fp.altitude_m));
+  const double hdot = fp.hdot_mps;
   const double Vdot = air_I.dot(fp.accel_I - W_h * hdot) / V;
   const double rho = fp.atm.density_kgpm3, a = fp.atm.sound_speed_mps;
   r.qbar_dot = 0.5 * grad.density_kgpm3_per_m * hdot * V * V + rho * V * Vdot;
@@ -43,11 +46,12 @@ MaxRates max_rates(const SixDof& sys, const FlightPoint& fp) {
 /// The flight's state-event functions, all from one SixDof::evaluate_dynamics at (t, y; branch):
 ///   liftoff      on the rail, the free axial acceleration rises through zero (2.7,1b);
 ///   rail_exit    s − s_G rises through zero (2.7,3);
-///   apogee       the vertical ground speed ż_I (z down) rises through zero;
+///   apogee       the rate of descent −ḣ rises through zero (flat Earth: ż_I, z down);
 ///   max_qbar, max_mach   the time derivative falls through zero (a local maximum; maxima at a
 ///                discontinuity, e.g. at burnout, are rows of their own and the summary takes
 ///                the largest of all);
-///   termination  the height above the launch point falls through ALTST (A1.2 item 7);
+///   termination  the height above the launch point falls through ALTST (A1.2 item 7; WGS-84:
+///                the height above the ellipsoid falls through h0 + ALTST);
 ///   rail_hold    sliding on the rail, the free axial acceleration falls through zero: held again,
 ///                so that u̇ = max(0, free u̇) on the rail exactly (2.7,1b);
 ///   model_ceiling, model_floor   the altitude reaches the atmosphere's flight range
@@ -66,13 +70,13 @@ class FlightEvents {
     sys_.evaluate_dynamics(t, y, b, fp);
     const MaxRates rates = max_rates(sys_, fp);
     const auto mode = static_cast<LaunchMode>(b.mode);
-    const Vec3 r(y[S_.r_I], y[S_.r_I + 1], y[S_.r_I + 2]);
+    const Vec3 r(y[S_.r_I], y[S_.r_I + 1], y[S_.r_I + 2]);  // = fp.r_I
     g[kLiftoff] = mode == LaunchMode::Held ? fp.udot_free : 1.0;
     g[kRailExit] = mode == LaunchMode::Free ? 1.0 : rail_distance(launch_, r) - launch_.rail_length_m;
-    g[kApogee] = fp.v_I.z();
+    g[kApogee] = -fp.hdot_mps;  // flat Earth: ż_I
     g[kMaxQbar] = rates.qbar_dot;
     g[kMaxMach] = rates.mach_dot;
-    g[kTermination] = -r.z() - alt_stop_m_;
+    g[kTermination] = fp.height_m - alt_stop_m_;  // flat Earth: −z_I − ALTST
     g[kRailHold] = mode == LaunchMode::Sliding ? fp.udot_free : 1.0;
     g[kCeiling] = ceiling_m_ - fp.altitude_m;
     g[kFloor] = fp.altitude_m - floor_m_;
@@ -219,6 +223,11 @@ FlightResult simulate(const SixDof& sys, const RunOptions& opt) {
     sum.range_m = fp.r_I.x() - v.launch.x0_m;
     sum.cross_range_m = fp.r_I.y() - v.launch.y0_m;
     sum.impact_speed_mps = speed(fp);
+    if (!sys.earth().flat()) {
+      const GeodesicLine g = sys.earth().geodesic_from_site(fp.earth.latitude_rad, fp.earth.longitude_rad);
+      sum.geodetic = FlightSummary::Geodetic{fp.earth.latitude_rad, fp.earth.longitude_rad, fp.altitude_m,
+                                             g.distance_m, g.azimuth_rad};
+    }
   };
   Recorder rec = [&](const Record& r) {
     last_y.assign(r.y.begin(), r.y.end());

@@ -18,6 +18,13 @@
 //                 gyroscopic terms ∓ I_xx p r', ± I_xx p q' are kept: ḣ + ω_B' × h = M with
 //                 h = (I_xx p, I_yy q', I_yy r'). So the three formulations agree on an axisymmetric
 //                 vehicle (tested); the printed form is SuppliedTerms::printed_nonrolling (legacy loop).
+// Earth (physics/earth.hpp, docs/earth.md): on the flat Earth F_I is inertial and the equations
+// are the report's. On the rotating WGS-84 Earth F_I is the launch site's NED frame, fixed to
+// the Earth (rate Ω): v and ω are relative to F_I, and
+//   v̇_F = F_F/m − ω_F × v_F + L_FI (g_I − 2 Ω_I × v_I)      (g_I: normal gravity incl. centrifugal)
+//   I ω̇ = M − İ ω − ω_f × I ω + ΔM,  ΔM = −İ Ω − (ω_f + Ω) × I (ω + Ω) + ω_f × I ω + I (ω_f × Ω)
+// (Euler's equations for the inertial rate ω + Ω written for the relative rate ω; ω_f the rate
+// of F_F relative to F_I, Ω = L_FI Ω_I; derivation in docs/earth.md).
 // Kinematics: ṙ_I = L_BIᵀ v_B (2.3,19); attitude by quaternion q̇ = ½ q ⊗ (0, ω) or Euler rates
 // (2.3,20)/(2.3,31). Launcher constraint (2.7) per LaunchMode (physics/launcher.hpp).
 // Propellant: ṁ_prop,i = −flow_i(t) (2.5,4); flows are functions of t only (propulsion.hpp).
@@ -32,6 +39,7 @@
 #include "balsim/model/vehicle.hpp"
 #include "balsim/physics/aerodynamics.hpp"
 #include "balsim/physics/atmosphere.hpp"
+#include "balsim/physics/earth.hpp"
 #include "balsim/physics/frames.hpp"
 #include "balsim/physics/gravity.hpp"
 #include "balsim/physics/launcher.hpp"
@@ -48,11 +56,13 @@ struct FlightPoint {
   double t = 0.0;
   LaunchMode mode = LaunchMode::Free;
   Vec3 r_I = Vec3::Zero();          ///< cg position, F_I [m]
-  double altitude_m = 0.0;          ///< above sea level [m]
+  double altitude_m = 0.0;          ///< above sea level (WGS-84: above the ellipsoid) [m]
   double height_m = 0.0;            ///< above the launch point [m]
-  Vec3 v_I = Vec3::Zero();          ///< ground velocity, F_I [m/s]
+  double hdot_mps = 0.0;            ///< rate of climb ḣ [m/s] (flat: −ż_I)
+  EarthPoint earth;                 ///< the Earth model at r_I (physics/earth.hpp)
+  Vec3 v_I = Vec3::Zero();          ///< ground velocity (relative to the Earth), F_I [m/s]
   Vec3 v_B = Vec3::Zero();          ///< ground velocity, F_B (body) [m/s]
-  Vec3 w_B = Vec3::Zero();          ///< body rates (p, q, r), F_B [rad/s]
+  Vec3 w_B = Vec3::Zero();          ///< body rates (p, q, r) relative to F_I, F_B [rad/s]
   Mat3 L_BI = Mat3::Identity();     ///< body attitude, F_I → F_B
   EulerAngles euler;                ///< body Euler angles [rad]
   Vec3 airspeed_B = Vec3::Zero();   ///< V_B = v_B − L_BI W_I [m/s]
@@ -131,6 +141,7 @@ class SixDof final : public OdeSystem {
   const MassModel& mass_model() const noexcept { return *mass_; }
   const Atmosphere& atmosphere() const noexcept { return atmosphere_; }
   const Wind& wind() const noexcept { return wind_; }
+  const Earth& earth() const noexcept { return earth_; }
 
  private:
   /// InputError unless the launch state lies inside every model's range and gives a finite
@@ -144,6 +155,7 @@ class SixDof final : public OdeSystem {
   StateLayout layout_;
   Atmosphere atmosphere_;
   Gravity gravity_;
+  Earth earth_;
   Wind wind_;
   Aerodynamics aero_;
   std::unique_ptr<MassModel> mass_;

@@ -71,6 +71,24 @@ struct GravitySpec {
   double r_earth_m = 6356766.0;    ///< Earth radius to the sea-level datum [m]
 };
 
+/// The Earth under the flight (physics/earth.hpp, docs/earth.md).
+enum class EarthModel {
+  Flat,   ///< BALSIM's flat, non-rotating Earth (§2.2): F_I inertial, gravity along +z_I
+  Wgs84   ///< the rotating WGS-84 ellipsoid: F_I is the launch site's NED frame, fixed to the Earth
+};
+/// Gravity on the WGS-84 Earth (the flat Earth uses GravitySpec).
+enum class EarthGravity {
+  Normal,  ///< the WGS-84 normal gravity field (GeographicLib::NormalGravity), centrifugal included
+  J2       ///< point mass + J2 zonal term (GM, a of WGS-84, J2 from EarthSpec), plus centrifugal
+};
+struct EarthSpec {
+  EarthModel model = EarthModel::Flat;
+  EarthGravity gravity = EarthGravity::Normal;
+  double j2 = 1.0826298213133061e-3;  ///< J2 for EarthGravity::J2 (default: the WGS-84 normal field's J2)
+  double latitude_rad = 0.0;          ///< geodetic latitude of the launch site (F_I origin) [rad]
+  double longitude_rad = 0.0;         ///< longitude of the launch site [rad]
+};
+
 /// Wind (§2.8): altitude above sea level [m] → (W1, W2, W3) in F_I [m/s]; linear
 /// interpolation, held constant beyond the ends. Empty → still air.
 struct WindSpec {
@@ -185,6 +203,7 @@ struct Vehicle {
   LaunchSpec launch;
   AtmosphereSpec atmosphere;
   GravitySpec gravity;
+  EarthSpec earth;
   WindSpec wind;
   AeroSpec aero;
   Airframe airframe;

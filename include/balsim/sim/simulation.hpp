@@ -92,6 +92,13 @@ struct FlightSummary {
   std::optional<double> liftoff_time_s;
   double initial_mass_kg = 0.0, final_mass_kg = 0.0, propellant_loaded_kg = 0.0;
   std::vector<StageSummary> stages;
+  /// Rotating WGS-84 Earth only (physics/earth.hpp): the end point on the ellipsoid and the
+  /// geodesic from the launch site to it (GeographicLib::Geodesic). SI, radians.
+  struct Geodetic {
+    double latitude_rad = 0.0, longitude_rad = 0.0, height_m = 0.0;
+    double geodesic_range_m = 0.0, geodesic_azimuth_rad = 0.0;
+  };
+  std::optional<Geodetic> geodetic;
   /// Legacy loop: range_m (= final XI, XIO included), flight_time_s, apogee_m/_time_s (largest
   /// ALT at full steps), max_mach, max_qbar_pa (full steps) are the listing's own (OUTAB) values.
   bool listing_values = false;
