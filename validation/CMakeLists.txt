@@ -11,6 +11,12 @@ foreach(n 1 2 4 6)
            COMMAND nesc_check --case ${n} --data ${CMAKE_CURRENT_SOURCE_DIR}/nesc --out ${VALIDATION_OUT})
   set_tests_properties(validation_nesc_case0${n} PROPERTIES LABELS validation TIMEOUT 120)
 endforeach()
+# Cases 1, 2, 6 flown on the rotating WGS-84 Earth directly (docs/earth.md).
+foreach(n 1 2 6)
+  add_test(NAME validation_nesc_case0${n}_wgs84
+           COMMAND nesc_check --case ${n} --earth wgs84 --data ${CMAKE_CURRENT_SOURCE_DIR}/nesc --out ${VALIDATION_OUT})
+  set_tests_properties(validation_nesc_case0${n}_wgs84 PROPERTIES LABELS validation TIMEOUT 120)
+endforeach()
 
 add_executable(epicyclic_check epicyclic_check.cpp)
 target_link_libraries(epicyclic_check PRIVATE balsim_core)

@@ -1,6 +1,6 @@
 // nesc_check — NASA/TM-2015-218675 atmospheric check cases 1, 2, 4, 6 against balsim.
 //
-//   nesc_check --case N --data DIR --out DIR [--quiet]
+//   nesc_check --case N --data DIR --out DIR [--earth wgs84] [--quiet]
 //
 // Loads DIR/caseNN.yaml, flies it with CVODE (rtol = atol = 1e-12), reads every reference
 // tool's CSV (DIR/Atmos_NN_*/Atmos_NN_sim_XX.csv) and compares, at every reference sample
@@ -24,6 +24,12 @@
 // i.e. attitude relative to the inertial frame that coincided with NED at t = 0, which is
 // what balsim's flat non-rotating F_I is. The east drift (feVelocity_Y, ≈ 2 ft/s at 30 s)
 // is a Coriolis effect with no counterpart on a non-rotating Earth: not compared.
+//
+// --earth wgs84 (cases 1, 2, 6): flies DIR/caseNN_wgs84.yaml on balsim's rotating WGS-84 Earth
+// (docs/earth.md) and compares the references' own columns directly — Euler angles relative to
+// the local NED frame, body rates relative to inertial space (ω_B + L_BI Ω_I), the NED ground
+// velocity including the east drift, latitude and longitude — with no NED correction. Writes
+// OUT/nesc_caseNN_wgs84.{md,json}.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -98,6 +104,17 @@ struct ColDef {
   double scale;       // ours (balsim units) × scale → reference unit
   bool angle;         // compare modulo 360°
 };
+
+/// The columns compared on the WGS-84 Earth besides columns(): the Coriolis drift and the position.
+const std::vector<ColDef>& wgs84_columns() {
+  static const std::vector<ColDef> c = {
+      {"feVelocity_ft_s_X", "", "ft/s", 1.0 / kFt, false},
+      {"feVelocity_ft_s_Y", "", "ft/s", 1.0 / kFt, false},
+      {"latitude_deg", "", "deg", 1.0, false},
+      {"longitude_deg", "", "deg", 1.0, false},
+  };
+  return c;
+}
 
 const std::vector<ColDef>& columns() {
   static const std::vector<ColDef> c = {
@@ -275,13 +292,72 @@ std::string join(const std::vector<std::string>& v) {
   return s.empty() ? "–" : s;
 }
 
-int run(int case_id, const fs::path& data, const fs::path& out, bool quiet) {
+/// Our value of a reference column at each sample on the WGS-84 Earth, from the flight point
+/// re-evaluated at the row's state: everything in the references' own frames and units.
+std::map<std::string, std::vector<double>> wgs84_series(const SixDof& sys, const FlightResult& res,
+                                                        const std::vector<long>& row_of_k) {
+  std::map<std::string, std::vector<double>> out;
+  const Earth& e = sys.earth();
+  for (long k = 0; k < static_cast<long>(row_of_k.size()); ++k) {
+    const std::size_t i = static_cast<std::size_t>(row_of_k[k]);
+    FlightPoint fp;
+    Branch b;
+    b.mode = res.row_mode[i];
+    sys.evaluate(res.rows[i][0], res.row_state[i], b, fp);
+    const Mat3& L_IN = fp.earth.L_IN;
+    const Vec3 v_N = L_IN.transpose() * fp.v_I;                    // NED ground velocity
+    const EulerAngles eN = euler_from_dcm(fp.L_BI * L_IN);          // L_BN = L_BI L_IN
+    const Vec3 w_in = fp.w_B + fp.L_BI * e.omega_I();                // rate relative to inertial space
+    auto put = [&](const std::string& c, double v) {
+      auto& s = out[c];
+      s.resize(row_of_k.size());
+      s[k] = v;
+    };
+    put("altitudeMsl_ft", fp.altitude_m / kFt);
+    put("feVelocity_ft_s_X", v_N.x() / kFt);
+    put("feVelocity_ft_s_Y", v_N.y() / kFt);
+    put("feVelocity_ft_s_Z", v_N.z() / kFt);
+    put("mach", fp.aero.mach);
+    put("airDensity_slug_ft3", fp.atm.density_kgpm3 / kSlugPerFt3);
+    put("bodyAngularRateWrtEi_deg_s_Roll", w_in.x() * kDeg);
+    put("bodyAngularRateWrtEi_deg_s_Pitch", w_in.y() * kDeg);
+    put("bodyAngularRateWrtEi_deg_s_Yaw", w_in.z() * kDeg);
+    put("eulerAngle_deg_Roll", eN.phi * kDeg);
+    put("eulerAngle_deg_Pitch", eN.theta * kDeg);
+    put("eulerAngle_deg_Yaw", eN.psi * kDeg);
+    put("latitude_deg", fp.earth.latitude_rad * kDeg);
+    put("longitude_deg", fp.earth.longitude_rad * kDeg);
+    // Integration floors (see kIntegrationFloor): a component of a vector the integrator carries
+    // in another frame (v in the tumbling F_B, r in F_I) holds rtol·|vector| of it.
+    put("|v| ft/s", fp.v_I.norm() / kFt);
+    put("|r| deg", fp.r_I.norm() / kA * kDeg);
+  }
+  return out;
+}
+
+/// The comparison's integration floor on the WGS-84 Earth: 10 × rtol (1e-12) of the vector a
+/// column is a component of. The NED velocity and the latitude are components of vectors carried
+/// in frames the references do not use (the ground velocity in the tumbling body frame, the
+/// position in the Earth-fixed F_I): a component that is exactly 0 for the tools then carries
+/// the integrator's relative error of the whole vector, and 10 × the local tolerance bounds its
+/// global growth over the 30 s (case 2: 5e-12 |v| observed). Without it, the tools' exact
+/// agreement (1e-13 ft/s) would ask more than double-precision integration of a 960-ft/s vector
+/// in a rotating frame can give.
+constexpr double kIntegrationFloor = 10.0 * 1e-12;
+
+int run(int case_id, const fs::path& data, const fs::path& out, bool quiet, bool wgs84) {
   const auto it = std::find_if(cases().begin(), cases().end(), [&](const CaseDef& c) { return c.id == case_id; });
   if (it == cases().end()) throw std::runtime_error("unknown case " + std::to_string(case_id) + " (1, 2, 4, 6)");
-  const CaseDef& cd = *it;
+  CaseDef cd = *it;
+  if (wgs84 && !cd.rotating) throw std::runtime_error("--earth wgs84: case " + std::to_string(case_id) + " is not on the rotating Earth");
   char nn[8];
   std::snprintf(nn, sizeof nn, "%02d", case_id);
-  const fs::path yaml = data / ("case" + std::string(nn) + ".yaml");
+  const std::string tag = "case" + std::string(nn) + (wgs84 ? "_wgs84" : "");
+  const fs::path yaml = data / (tag + ".yaml");
+  if (wgs84) {
+    cd.rotating = false;  // the references' local-NED angles are compared as they are
+    cd.gravity_note = "WGS-84 point mass + J2 and centrifugal (the Earth model)";
+  }
 
   // --- fly ---
   const Vehicle v = load_vehicle_yaml(yaml.string());
@@ -300,13 +376,19 @@ int run(int case_id, const fs::path& data, const fs::path& out, bool quiet) {
   };
   const long K = std::lround(v.sim.t_stop_s * 10.0);
   std::vector<const std::vector<double>*> our_row(K + 1, nullptr);
+  std::vector<long> row_of_k(K + 1, -1);
   for (std::size_t i = 0; i < res.rows.size(); ++i) {
     const double t = res.rows[i][0];
     const long k = std::lround(t * 10.0);
-    if (k >= 0 && k <= K && std::abs(t - 0.1 * static_cast<double>(k)) < 1e-9) our_row[k] = &res.rows[i];
+    if (k >= 0 && k <= K && std::abs(t - 0.1 * static_cast<double>(k)) < 1e-9) {
+      our_row[k] = &res.rows[i];
+      row_of_k[k] = static_cast<long>(i);
+    }
   }
   for (long k = 0; k <= K; ++k)
     if (!our_row[k]) throw std::runtime_error("no balsim row at t = " + std::to_string(0.1 * static_cast<double>(k)));
+  std::map<std::string, std::vector<double>> derived;
+  if (wgs84) derived = wgs84_series(sys, res, row_of_k);
 
   // --- gravity: the engine's law against the references' law over the altitudes flown ---
   const Gravity grav(v.gravity);
@@ -325,7 +407,7 @@ int run(int case_id, const fs::path& data, const fs::path& out, bool quiet) {
   // 1e-7 m/s² moves the 30-s altitude by at most ½·1e-7·30² = 4.5e-5 m = 1.5e-4 ft, ten times
   // below the smallest inter-tool altitude spread (1.6e-3 ft, case 1).
   const double g_tol = 1e-7;
-  const bool g_pass = g_resid <= g_tol;
+  const bool g_pass = wgs84 || g_resid <= g_tol;  // WGS-84: no fit, the field itself is flown
 
   // --- references ---
   std::vector<RefTable> refs;
@@ -335,12 +417,18 @@ int run(int case_id, const fs::path& data, const fs::path& out, bool quiet) {
   if (refs.size() < 2) throw std::runtime_error("fewer than two reference tools in " + (data / cd.dir).string());
 
   std::vector<ColResult> results;
-  for (const ColDef& c : columns()) {
+  std::vector<ColDef> cols = columns();
+  if (wgs84) cols.insert(cols.end(), wgs84_columns().begin(), wgs84_columns().end());
+  for (const ColDef& c : cols) {
     ColResult r;
     r.def = c;
-    const std::size_t oi = ci(c.ours);
-    r.ours.resize(K + 1);
-    for (long k = 0; k <= K; ++k) r.ours[k] = (*our_row[k])[oi] * c.scale;
+    if (wgs84) {
+      r.ours = derived.at(c.ref);
+    } else {
+      const std::size_t oi = ci(c.ours);
+      r.ours.resize(K + 1);
+      for (long k = 0; k <= K; ++k) r.ours[k] = (*our_row[k])[oi] * c.scale;
+    }
     std::map<std::string, Series> ser;
     for (const auto& t : refs) {
       auto s = tool_series(t, c, K, cd.rotating);
@@ -399,6 +487,12 @@ int run(int case_id, const fs::path& data, const fs::path& out, bool quiet) {
       }
       if (m < r.nearest_diff) { r.nearest_diff = m; r.nearest = tool; }
     }
+    if (wgs84) {
+      const char* vec = c.ref.rfind("feVelocity", 0) == 0 ? "|v| ft/s"
+                        : (c.ref == "latitude_deg" || c.ref == "longitude_deg") ? "|r| deg" : nullptr;
+      if (vec)
+        for (double x : derived.at(vec)) r.max_floor = std::max(r.max_floor, kIntegrationFloor * x);
+    }
     double mag = 1.0;
     for (double m : r.med) mag = std::max(mag, std::abs(m));
     // Tolerance: see the header comment and README.md ("Tolerances").
@@ -411,7 +505,7 @@ int run(int case_id, const fs::path& data, const fs::path& out, bool quiet) {
   bool all = g_pass;
   for (const auto& r : results) all = all && r.pass;
   std::ostringstream md;
-  md << "### NESC atmospheric case " << case_id << " (`" << cd.dir << "`)\n\n";
+  md << "### NESC atmospheric case " << case_id << (wgs84 ? " on the WGS-84 Earth" : "") << " (`" << cd.dir << "`)\n\n";
   md << "Vehicle `" << yaml.filename().string() << "`; CVODE Adams, rtol = atol = 1e-12; "
      << res.integration.stats.steps << " steps. Reference tools: ";
   {
@@ -420,9 +514,16 @@ int run(int case_id, const fs::path& data, const fs::path& out, bool quiet) {
     md << join(all_tools);
   }
   md << (cd.outliers.empty() ? "; no outlier excluded" : "; excluded from median and spread: SIM " + join(cd.outliers) + " (outlier per the data set's README)")
-     << ". Gravity: " << cd.gravity_note << ", max |g_balsim − g_ref| over " << fixed(hmin, 0) << "–"
-     << fixed(hmax, 0) << " m = " << fmt(g_resid, 2) << " m/s² (limit " << fmt(g_tol, 2) << ") "
-     << (g_pass ? "ok" : "**FAIL**") << ".\n";
+     << ". Gravity: " << cd.gravity_note;
+  if (wgs84)
+    md << ". Every column in the references' own frame: Euler angles relative to the local NED frame, "
+          "body rates relative to inertial space, NED ground velocity (the east drift feVelocity_Y), "
+          "latitude and longitude. The digits floor of the NED velocity and of latitude and longitude "
+          "includes the integration floor 10 × rtol × |v| (resp. |r|): components of vectors integrated in "
+          "other frames (nesc_check.cpp, kIntegrationFloor).\n";
+  else
+    md << ", max |g_balsim − g_ref| over " << fixed(hmin, 0) << "–" << fixed(hmax, 0) << " m = " << fmt(g_resid, 2)
+       << " m/s² (limit " << fmt(g_tol, 2) << ") " << (g_pass ? "ok" : "**FAIL**") << ".\n";
   if (cd.rotating)
     md << "Euler angles: references rotated from the local NED frame to the inertial frame (χ = ω_E t + Δλ "
           "about North). The east drift (feVelocity_Y) is a Coriolis effect: not compared.\n";
@@ -471,8 +572,8 @@ int run(int case_id, const fs::path& data, const fs::path& out, bool quiet) {
     c["nearest_diff"] = r.nearest_diff;
     j["columns"][r.def.ref] = c;
   }
-  return balsim::validation::write_check_report(out, "nesc_case" + std::string(nn), md.str(), j, all, quiet,
-                                                "nesc case " + std::to_string(case_id));
+  return balsim::validation::write_check_report(out, "nesc_" + tag, md.str(), j, all, quiet,
+                                                "nesc case " + std::to_string(case_id) + (wgs84 ? " (WGS-84)" : ""));
 }
 
 }  // namespace
@@ -480,7 +581,7 @@ int run(int case_id, const fs::path& data, const fs::path& out, bool quiet) {
 int main(int argc, char** argv) {
   int case_id = 0;
   fs::path data, out = "validation-out";
-  bool quiet = false;
+  bool quiet = false, wgs84 = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&]() -> std::string {
@@ -492,11 +593,16 @@ int main(int argc, char** argv) {
       else if (a == "--data") data = next();
       else if (a == "--out") out = next();
       else if (a == "--quiet") quiet = true;
-      else { std::cerr << "usage: nesc_check --case N --data DIR --out DIR [--quiet]\n"; return 2; }
+      else if (a == "--earth") {
+        const std::string e = next();
+        if (e != "wgs84" && e != "flat") throw std::runtime_error("--earth: expected flat or wgs84, got " + e);
+        wgs84 = e == "wgs84";
+      }
+      else { std::cerr << "usage: nesc_check --case N --data DIR --out DIR [--earth wgs84] [--quiet]\n"; return 2; }
     } catch (const std::exception& e) { std::cerr << e.what() << "\n"; return 2; }
   }
   try {
-    return run(case_id, data, out, quiet);
+    return run(case_id, data, out, quiet, wgs84);
   } catch (const std::exception& e) {
     std::cerr << "nesc_check: " << e.what() << "\n";
     return 2;
