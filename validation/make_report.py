@@ -145,7 +145,8 @@ def main():
     args = ap.parse_args()
     res, out = args.results, args.out
     parts, status = {}, []
-    for name in ["nesc_case01", "nesc_case02", "nesc_case04", "nesc_case06", "epicyclic", "mk66"]:
+    for name in ["nesc_case01", "nesc_case02", "nesc_case04", "nesc_case06",
+                 "nesc_case01_wgs84", "nesc_case02_wgs84", "nesc_case06_wgs84", "epicyclic", "mk66"]:
         md, js = os.path.join(res, name + ".md"), os.path.join(res, name + ".json")
         if not (os.path.exists(md) and os.path.exists(js)):
             sys.exit(f"make_report: {md} or {js} missing (run the validation programs first)")
@@ -153,6 +154,8 @@ def main():
         j = json.load(open(js, encoding="utf-8"))
         status.append(f"| {name} | {'pass' if j['pass'] else '**FAIL**'} |")
         png = os.path.join(out, name + ".png")
+        if name.endswith("_wgs84"):
+            continue  # tables only: the figures of the flat-Earth emulations show the same motion
         if name.startswith("nesc"):
             nesc_figure(j, png)
         elif name == "epicyclic":
