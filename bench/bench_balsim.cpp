@@ -9,6 +9,8 @@
 //       one the integrator really evaluates. Formulations a vehicle does not allow (SixDof
 //       rejects nonrolling/axisymmetric for an asymmetric vehicle: robot9) are skipped with
 //       the constructor's message.
+//   rhs/<vehicle>:wgs84/file/quaternion       the same on the rotating WGS-84 Earth (50.27° N,
+//       111.18° W, the file's formulation; docs/earth.md), its own reference flight
 //   part/<model>/<vehicle>                    one call of a physics model on the same states
 //   flight/cvode/<vehicle>[:<formulation>]/rtol:<r>    simulate(): one complete flight with the
 //       trajectory table (sample_dt from the vehicle file), Adams, atol 1e-8 [µs]
@@ -44,6 +46,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <map>
+#include <numbers>
 #include <memory>
 #include <optional>
 #include <string>
@@ -183,6 +186,7 @@ struct Config {
   std::string vehicle;
   std::optional<Formulation> form;  ///< empty: the vehicle file's
   AttitudeRep att = AttitudeRep::Quaternion;
+  bool wgs84 = false;  ///< on the rotating WGS-84 Earth (50.27° N, 111.18° W) instead of the flat one
   std::string label() const {
     return form ? vehicle + ":" + form_name(*form) : vehicle;
   }
@@ -192,6 +196,11 @@ Vehicle make_vehicle(const Config& c) {
   Vehicle v = base_vehicle(c.vehicle);
   if (c.form) v.sim.formulation = *c.form;
   v.sim.attitude = c.att;
+  if (c.wgs84) {
+    v.earth.model = EarthModel::Wgs84;
+    v.earth.latitude_rad = 50.27 * std::numbers::pi / 180.0;
+    v.earth.longitude_rad = -111.18 * std::numbers::pi / 180.0;
+  }
   return v;
 }
 
@@ -484,6 +493,14 @@ void register_all() {
         const std::string name = "rhs/" + v + "/" + form_name(f) + "/" + att_name(a);
         benchmark::RegisterBenchmark(name.c_str(), bm_rhs, Config{v, f, a});
       }
+  // The same replay on the WGS-84 Earth (the vehicle file's formulation): the cost of the
+  // geodetic conversion, normal gravity and rotating-frame terms per rhs.
+  for (const auto& v : vehicles) {
+    const std::string name = "rhs/" + v + ":wgs84/file/quaternion";
+    Config c{v, std::nullopt, AttitudeRep::Quaternion};
+    c.wgs84 = true;
+    benchmark::RegisterBenchmark(name.c_str(), bm_rhs, c);
+  }
   const std::pair<const char*, Part> parts[] = {
       {"atmosphere", Part::Atmosphere}, {"gravity", Part::Gravity}, {"wind", Part::Wind},
       {"mass", Part::Mass},             {"propulsion", Part::Propulsion}, {"aero", Part::Aero},

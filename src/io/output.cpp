@@ -47,7 +47,9 @@ void write_file_atomic(const fs::path& path, const std::string& content) {
 
 std::string trajectory_csv(const FlightResult& r) {
   std::string s;
-  const auto& cols = trajectory_columns();
+  std::vector<Column> cols = trajectory_columns();
+  if (!r.rows.empty() && r.rows[0].size() == cols.size() + geodetic_columns().size())  // WGS-84 Earth
+    cols.insert(cols.end(), geodetic_columns().begin(), geodetic_columns().end());
   for (std::size_t i = 0; i < cols.size(); ++i)
     s += fmt::format("{}{} [{}]", i ? "," : "", cols[i].name, cols[i].unit);
   s += ",event\n";

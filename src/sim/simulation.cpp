@@ -139,6 +139,17 @@ void trajectory_row(const FlightPoint& fp, const Vehicle& v, std::vector<double>
          m.inertia_B(0, 0), m.inertia_B(1, 1), m.inertia_B(2, 2),
          fp.atm.density_kgpm3, fp.atm.sound_speed_mps, fp.wind_I.x(), fp.wind_I.y(), fp.wind_I.z(),
          fp.rail_s_m, aspect_az * kDeg, aspect_el * kDeg, static_cast<double>(static_cast<int>(fp.mode))};
+  if (v.earth.model == EarthModel::Wgs84) {  // geodetic_columns(), after the common ones
+    const Vec3 v_N = fp.earth.L_IN.transpose() * fp.v_I;
+    row.insert(row.end(), {fp.earth.latitude_rad * kDeg, fp.earth.longitude_rad * kDeg, v_N.x(), v_N.y(), v_N.z()});
+  }
+}
+
+const std::vector<Column>& geodetic_columns() {
+  static const std::vector<Column> cols = {{"latitude", "deg"}, {"longitude", "deg"},
+                                           {"v_north", "m/s"},  {"v_east", "m/s"},
+                                           {"v_down", "m/s"}};
+  return cols;
 }
 
 Problem make_problem(const SixDof& sys, double sample_dt) {

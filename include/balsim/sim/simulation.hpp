@@ -53,8 +53,12 @@ inline bool is_grid_row(const std::string& row_event) {
   return row_event.empty() || row_event == "start" || row_event == "end";
 }
 
-/// Fills one trajectory row from a flight point (same order as trajectory_columns()).
+/// Fills one trajectory row from a flight point (same order as trajectory_columns(); on the
+/// WGS-84 Earth followed by geodetic_columns()).
 void trajectory_row(const FlightPoint& fp, const Vehicle& v, std::vector<double>& row);
+/// The columns a WGS-84 flight's rows add after trajectory_columns(): geodetic latitude and
+/// longitude, NED ground velocity (docs/earth.md).
+const std::vector<Column>& geodetic_columns();
 
 struct EventRecord {
   std::string name;
