@@ -78,7 +78,8 @@ class LegacyLoop {
     for (const Pending& p : pending_) out_.event(p.name, p.t, p.y, p.mode);
     pending_.clear();
   }
-  double height_g(const PassState& c) const { return -c.y[S_.r_I + 2] - v_.sim.alt_stop_m; }
+  /// Height above the launch point less ALTST, from the Earth model (flat: −ZI − ALTST).
+  double height_g(const PassState& c) const { return c.fp.height_m - v_.sim.alt_stop_m; }
 
   const SixDof& sys_;
   const StateLayout& S_;
@@ -216,8 +217,8 @@ bool LegacyLoop::full_step(PassState& c, bool first, double h, double tb) {
   // TIME − TSTOP + DELT/2 ≥ 0. Interpolated: a located crossing, or TIME = TSTOP.
   bool end_alt = false, end_time = false;
   if (!interpolated_) {
-    const double zdi = c.fp.v_I.z();
-    if (zdi > 0.0 && -c.y[S_.r_I + 2] - v_.sim.alt_stop_m - zdi * delt_ * 0.5 <= 0.0) end_alt = true;
+    const double zdi = -c.fp.hdot_mps;  // rate of descent (flat: ZDI = ż_I)
+    if (zdi > 0.0 && c.fp.height_m - v_.sim.alt_stop_m - zdi * delt_ * 0.5 <= 0.0) end_alt = true;
     else if (c.time - v_.sim.t_stop_s + delt_ * 0.5 >= 0.0) end_time = true;
   } else if (!first && height_g(prev_) > 0.0 && height_g(c) <= 0.0) {
     locate_end(c, h, tb);
