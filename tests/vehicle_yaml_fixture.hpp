@@ -134,6 +134,11 @@ inline void same_vehicle(const balsim::Vehicle& a, const balsim::Vehicle& b) {
   BOOST_TEST((a.gravity.model == b.gravity.model));
   BOOST_TEST(a.gravity.g0_mps2 == b.gravity.g0_mps2);
   BOOST_TEST(a.gravity.r_earth_m == b.gravity.r_earth_m);
+  BOOST_TEST((a.earth.model == b.earth.model));
+  BOOST_TEST((a.earth.gravity == b.earth.gravity));
+  BOOST_TEST(a.earth.j2 == b.earth.j2);
+  BOOST_TEST(a.earth.latitude_rad == b.earth.latitude_rad);
+  BOOST_TEST(a.earth.longitude_rad == b.earth.longitude_rad);
   BOOST_TEST(a.wind.alt_m == b.wind.alt_m);
   BOOST_TEST(a.wind.w1_mps == b.wind.w1_mps);
   BOOST_TEST(a.wind.w2_mps == b.wind.w2_mps);
@@ -153,6 +158,11 @@ inline void same_vehicle(const balsim::Vehicle& a, const balsim::Vehicle& b) {
   BOOST_TEST(aa.clp == ab.clp);
   BOOST_TEST(aa.cmq == ab.cmq);
   BOOST_TEST(aa.cnr == ab.cnr);
+  BOOST_TEST((aa.clp_length_m == ab.clp_length_m));
+  BOOST_TEST((aa.cmq_length_m == ab.cmq_length_m));
+  BOOST_TEST((aa.cnr_length_m == ab.cnr_length_m));
+  BOOST_TEST(aa.clr == ab.clr);
+  BOOST_TEST(aa.cnp == ab.cnp);
   BOOST_TEST(aa.cl_delta == ab.cl_delta);
   BOOST_TEST(aa.fin_cant_rad == ab.fin_cant_rad);
   BOOST_TEST(aa.pf_cl_alpha == ab.pf_cl_alpha);

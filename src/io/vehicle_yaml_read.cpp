@@ -136,7 +136,8 @@ void read_mach_table(MapReader& aero, AeroSpec& a) {
 void read_aero(MapReader& top, AeroSpec& a) {
   auto m = top.map("aerodynamics", {"reference_diameter_m", "reference_area_m2", "mach_table",
                                     "fxcd", "fxcn", "dxcp_m", "clp", "cmq", "cnr", "cl_delta",
-                                    "fin_cant_deg", "pseudo_fin", "drag_axis"}, true);
+                                    "fin_cant_deg", "pseudo_fin", "drag_axis", "clp_length_m",
+                                    "cmq_length_m", "cnr_length_m", "clr", "cnp"}, true);
   a.ref_diameter_m = m->number("reference_diameter_m", std::nullopt, "a reference diameter [m]");
   a.ref_area_m2 = m->number("reference_area_m2", std::numbers::pi / 4 * a.ref_diameter_m * a.ref_diameter_m,
                             "a reference area [m^2]");
@@ -148,6 +149,12 @@ void read_aero(MapReader& top, AeroSpec& a) {
   a.clp = m->number("clp", std::nullopt, "the roll-damping derivative C_lp [1/rad]");
   a.cmq = m->number("cmq", std::nullopt, "the pitch-damping derivative C_mq [1/rad]");
   a.cnr = m->number("cnr", a.cmq, "the yaw-damping derivative C_nr [1/rad]");
+  // Each damping term's own reference length (default: reference_diameter_m) and the cross terms.
+  for (auto [key, len] : {std::pair{"clp_length_m", &a.clp_length_m}, std::pair{"cmq_length_m", &a.cmq_length_m},
+                          std::pair{"cnr_length_m", &a.cnr_length_m}})
+    if (m->has(key)) *len = m->number(key, std::nullopt, "a reference length of a damping term [m]");
+  a.clr = m->number("clr", 0.0, "the roll moment due to yaw rate C_lr [1/rad]");
+  a.cnp = m->number("cnp", 0.0, "the yaw moment due to roll rate C_np [1/rad]");
   a.cl_delta = m->number("cl_delta", 0.0, "the fin-cant roll derivative C_l_delta [1/rad]");
   a.fin_cant_rad = m->angle("fin_cant_deg", 0.0, "a fin cant angle [deg]");
   if (auto pf = m->map("pseudo_fin", {"cl_alpha", "cant_deg", "x_m", "phi_deg", "efficiency"}, false)) {

@@ -161,6 +161,11 @@ void write_vehicle_yaml(const Vehicle& v, std::ostream& out, const std::string& 
   w.num(2, "clp", a.clp);
   w.num(2, "cmq", a.cmq);
   w.num(2, "cnr", a.cnr);
+  if (a.clp_length_m) w.num(2, "clp_length_m", *a.clp_length_m);  // written only when given
+  if (a.cmq_length_m) w.num(2, "cmq_length_m", *a.cmq_length_m);
+  if (a.cnr_length_m) w.num(2, "cnr_length_m", *a.cnr_length_m);
+  if (a.clr != 0) w.num(2, "clr", a.clr);
+  if (a.cnp != 0) w.num(2, "cnp", a.cnp);
   w.num(2, "cl_delta", a.cl_delta);
   w.deg(2, "fin_cant_deg", a.fin_cant_rad);
   if (a.pf_cl_alpha != 0 || a.pf_cant_rad != 0 || a.pf_x_m != 0 || a.pf_phi_rad != 0 ||

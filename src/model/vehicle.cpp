@@ -79,6 +79,12 @@ void check_aero(const AeroSpec& a) {
   finite("aerodynamics.clp", a.clp);
   finite("aerodynamics.cmq", a.cmq);
   finite("aerodynamics.cnr", a.cnr);
+  finite("aerodynamics.clr", a.clr);
+  finite("aerodynamics.cnp", a.cnp);
+  for (auto [key, len] : {std::pair{"aerodynamics.clp_length_m", &a.clp_length_m},
+                          std::pair{"aerodynamics.cmq_length_m", &a.cmq_length_m},
+                          std::pair{"aerodynamics.cnr_length_m", &a.cnr_length_m}})
+    if (*len) positive(key, **len, "a length");
   finite("aerodynamics.cl_delta", a.cl_delta);
   finite("aerodynamics.fin_cant_deg", a.fin_cant_rad);
   finite("aerodynamics.pseudo_fin.cl_alpha", a.pf_cl_alpha);
@@ -154,6 +160,11 @@ void check_symmetry(const Vehicle& v) {
   if (!v.aero.cn_beta.empty() && v.aero.cn_beta != v.aero.cn_alpha)
     fail("aerodynamics.mach_table", why + "cn_beta equal to cn_alpha");
   if (v.aero.cnr != v.aero.cmq) fail("aerodynamics.cnr", why + "cnr == cmq");
+  const double b = v.aero.ref_diameter_m;
+  if (v.aero.cnr_length_m.value_or(b) != v.aero.cmq_length_m.value_or(b))
+    fail("aerodynamics.cnr_length_m", why + "cnr_length_m == cmq_length_m");
+  if (v.aero.clr != 0) fail("aerodynamics.clr", why + "no cross term clr");
+  if (v.aero.cnp != 0) fail("aerodynamics.cnp", why + "no cross term cnp");
   if (f != Formulation::Nonrolling) return;
   for (std::size_t i = 0; i < v.stages.size(); ++i) {
     const Stage& s = v.stages[i];

@@ -16,6 +16,9 @@ Aerodynamics::Aerodynamics(const AeroSpec& spec, const ListingPhysics& listing)
   cz0_fin_ = -spec_.pf_cl_alpha * spec_.pf_cant_rad * cos_pf_;               // (2.4,9b)
   cy_alpha_fin_ = -spec_.pf_efficiency * spec_.pf_cl_alpha * sin_pf_;        // (2.4,10a)
   cz_alpha_fin_ = -spec_.pf_efficiency * spec_.pf_cl_alpha * cos_pf_;        // (2.4,10b)
+  l_p_ = spec_.clp_length_m.value_or(spec_.ref_diameter_m);
+  l_q_ = spec_.cmq_length_m.value_or(spec_.ref_diameter_m);
+  l_r_ = spec_.cnr_length_m.value_or(spec_.ref_diameter_m);
 }
 
 void Aerodynamics::evaluate(const AeroInput& in, AeroOutput& out) const noexcept {
@@ -86,12 +89,15 @@ void Aerodynamics::evaluate(const AeroInput& in, AeroOutput& out) const noexcept
     F += dF;
   }
 
-  // Damping: C q S b²/(2V) · rate = ¼ ρ V S b² · C · rate   (finite as V → 0).
+  // Damping: C q S l²/(2V) · rate = ¼ ρ V S l² · C · rate   (finite as V → 0), l per axis.
   const double b = s.ref_diameter_m;
-  const double kdamp = 0.25 * in.density * V * s.ref_area_m2 * b * b;
-  M.x() += s.clp * in.w_B.x() * kdamp + s.cl_delta * s.fin_cant_rad * qS * b;  // (2.4,13a)
-  M.y() += s.cmq * in.w_B.y() * kdamp;                                         // (2.4,13b)
-  M.z() += s.cnr * in.w_B.z() * kdamp;                                         // (2.4,13c)
+  const double k0 = 0.25 * in.density * V * s.ref_area_m2;
+  const double kp = k0 * l_p_ * l_p_, kq = k0 * l_q_ * l_q_, kr = k0 * l_r_ * l_r_;
+  M.x() += s.clp * in.w_B.x() * kp + s.cl_delta * s.fin_cant_rad * qS * b;     // (2.4,13a)
+  M.y() += s.cmq * in.w_B.y() * kq;                                            // (2.4,13b)
+  M.z() += s.cnr * in.w_B.z() * kr;                                            // (2.4,13c)
+  if (s.clr != 0.0) M.x() += s.clr * in.w_B.z() * kp;  // cross terms (balsim addition)
+  if (s.cnp != 0.0) M.z() += s.cnp * in.w_B.x() * kr;
   out.force_B = F;
   out.moment_B = M;
 }

@@ -14,6 +14,7 @@
 //        (x, r, φ):  y_R = r cos φ,  z_R = r sin φ   (listing statements after label 500).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -117,6 +118,11 @@ struct AeroSpec {
   double clp = 0.0;             ///< roll damping C_lp [1/rad], per (p b / 2V)
   double cmq = 0.0;             ///< pitch damping C_mq [1/rad], per (q b / 2V)
   double cnr = 0.0;             ///< yaw damping C_nr [1/rad]; = cmq unless given
+  /// Reference lengths of the damping terms (the usual convention: C_lp and C_nr with the span,
+  /// C_mq with the chord); empty → b. Each term is C · rate · ¼ ρ V S l² (aerodynamics.hpp).
+  std::optional<double> clp_length_m, cmq_length_m, cnr_length_m;
+  double clr = 0.0;             ///< cross term: roll moment due to yaw rate C_lr [1/rad], per (r l_p / 2V)
+  double cnp = 0.0;             ///< cross term: yaw moment due to roll rate C_np [1/rad], per (p l_r / 2V)
   double cl_delta = 0.0;        ///< fin-cant roll forcing C_lδ [1/rad] (CLDA)
   double fin_cant_rad = 0.0;    ///< δ_fin [rad] (DELTF)
   // Pseudo fin (2.4,9–12): an aerodynamic asymmetry.

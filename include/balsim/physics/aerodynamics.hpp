@@ -20,8 +20,12 @@
 //   pseudo fin: ΔY = q S (C_yα,fin α_fin + C_y0,fin), ΔZ = q S (C_zα,fin α_fin + C_z0,fin)  (2.4,9–12)
 //   moments (2.4,13) as exact cross products r × F about the actual cg:
 //     nominal force at the centre of pressure (x_ac, 0, 0)_R, pseudo-fin force at (x_ac,fin, 0, 0)_R,
-//     r_B = L_BR (p_R − cg_R); damping L += C_lp p q S b²/(2V), M += C_mq q (…), N += C_nr r (…)
-//     written as ¼ ρ V S b² so that V → 0 is finite (no division by V); fin cant L += C_lδ δ q S b.
+//     r_B = L_BR (p_R − cg_R); damping L += C_lp p q S l_p²/(2V), M += C_mq q q S l_q²/(2V),
+//     N += C_nr r q S l_r²/(2V), each with its own reference length (default b; AeroSpec), and the
+//     optional cross terms L += C_lr r q S l_p²/(2V), N += C_np p q S l_r²/(2V); written as
+//     ¼ ρ V S l² · C · rate, so V → 0 needs no guard (no division by V: the damping vanishes
+//     linearly with the airspeed); fin cant L += C_lδ δ q S b. The rates are the body's relative to
+//     the air mass: relative to F_I, which on the rotating Earth is Earth-fixed (physics/earth.hpp).
 // Per-radian coefficients throughout. At V = 0 every force and moment is exactly zero.
 #pragma once
 
@@ -68,6 +72,7 @@ class Aerodynamics {
  private:
   AeroSpec spec_;
   double cy_alpha_fin_, cz_alpha_fin_, cy0_fin_, cz0_fin_, sin_pf_, cos_pf_;
+  double l_p_, l_q_, l_r_;  ///< damping reference lengths (roll, pitch, yaw) [m]
   bool extrapolate_mach_ = false, fin_roll_arm_ = true;
 };
 
