@@ -48,7 +48,9 @@ void write_file_atomic(const fs::path& path, const std::string& content) {
 
 std::string trajectory_csv(const FlightResult& r) {
   std::string s;
-  const auto& cols = trajectory_columns();
+  std::vector<Column> cols = trajectory_columns();
+  if (!r.rows.empty() && r.rows[0].size() == cols.size() + geodetic_columns().size())  // WGS-84 Earth
+    cols.insert(cols.end(), geodetic_columns().begin(), geodetic_columns().end());
   for (std::size_t i = 0; i < cols.size(); ++i)
     s += fmt::format("{}{} [{}]", i ? "," : "", cols[i].name, cols[i].unit);
   s += ",event\n";
@@ -99,6 +101,15 @@ nlohmann::json summary_json(const Vehicle& v, const FlightResult& r) {
   // below are then the highest point so far and the state at the end of the run.
   j["apogee_reached"] = apogee_reached(r);
   j["impact_reached"] = impact_reached(r);
+  if (s.geodetic) {  // rotating WGS-84 Earth (docs/earth.md)
+    constexpr double kDeg = 180.0 / 3.14159265358979323846;
+    j["earth"] = "wgs84";
+    j["impact_latitude_deg"] = s.geodetic->latitude_rad * kDeg;
+    j["impact_longitude_deg"] = s.geodetic->longitude_rad * kDeg;
+    j["impact_height_m"] = s.geodetic->height_m;
+    j["geodesic_range_m"] = s.geodetic->geodesic_range_m;
+    j["geodesic_azimuth_deg"] = s.geodetic->geodesic_azimuth_rad * kDeg;
+  }
   j["apogee_m"] = s.apogee_m;
   j["apogee_above_launch_m"] = s.apogee_above_launch_m;
   j["apogee_time_s"] = s.apogee_time_s;

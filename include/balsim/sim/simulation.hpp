@@ -65,8 +65,12 @@ inline bool is_grid_row(const std::string& row_event) {
   return row_event.empty() || row_event == "start" || row_event == "end";
 }
 
-/// Fills one trajectory row from a flight point (same order as trajectory_columns()).
+/// Fills one trajectory row from a flight point (same order as trajectory_columns(); on the
+/// WGS-84 Earth followed by geodetic_columns()).
 void trajectory_row(const FlightPoint& fp, const Vehicle& v, std::vector<double>& row);
+/// The columns a WGS-84 flight's rows add after trajectory_columns(): geodetic latitude and
+/// longitude, NED ground velocity (docs/earth.md).
+const std::vector<Column>& geodetic_columns();
 
 struct EventRecord {
   std::string name;
@@ -110,6 +114,13 @@ struct FlightSummary {
   /// motors burning then): + = the cp behind the cg, statically stable.
   double launch_static_margin_cal = 0.0;
   std::vector<StageSummary> stages;
+  /// Rotating WGS-84 Earth only (physics/earth.hpp): the end point on the ellipsoid and the
+  /// geodesic from the launch site to it (GeographicLib::Geodesic). SI, radians.
+  struct Geodetic {
+    double latitude_rad = 0.0, longitude_rad = 0.0, height_m = 0.0;
+    double geodesic_range_m = 0.0, geodesic_azimuth_rad = 0.0;
+  };
+  std::optional<Geodetic> geodetic;
   /// Legacy loop: range_m (= final XI, XIO included), flight_time_s, apogee_m/_time_s (largest
   /// ALT at full steps), max_mach, max_qbar_pa (full steps) are the listing's own (OUTAB) values.
   bool listing_values = false;
