@@ -17,7 +17,6 @@
 #include "balsim/integrators/settings.hpp"
 
 #include <optional>
-
 #include <string>
 #include <vector>
 
@@ -75,6 +74,24 @@ struct GravitySpec {
   double r_earth_m = 6356766.0;    ///< Earth radius to the sea-level datum [m]
 };
 
+/// The Earth under the flight (physics/earth.hpp, docs/earth.md).
+enum class EarthModel {
+  Flat,   ///< BALSIM's flat, non-rotating Earth (§2.2): F_I inertial, gravity along +z_I
+  Wgs84   ///< the rotating WGS-84 ellipsoid: F_I is the launch site's NED frame, fixed to the Earth
+};
+/// Gravity on the WGS-84 Earth (the flat Earth uses GravitySpec).
+enum class EarthGravity {
+  Normal,  ///< the WGS-84 normal gravity field (GeographicLib::NormalGravity), centrifugal included
+  J2       ///< point mass + J2 zonal term (GM, a of WGS-84, J2 from EarthSpec), plus centrifugal
+};
+struct EarthSpec {
+  EarthModel model = EarthModel::Flat;
+  EarthGravity gravity = EarthGravity::Normal;
+  double j2 = 1.0826298213133061e-3;  ///< J2 for EarthGravity::J2 (default: the WGS-84 normal field's J2)
+  double latitude_rad = 0.0;          ///< geodetic latitude of the launch site (F_I origin) [rad]
+  double longitude_rad = 0.0;         ///< longitude of the launch site [rad]
+};
+
 /// Wind (§2.8): altitude above sea level [m] → (W1, W2, W3) in F_I [m/s]; linear
 /// interpolation, held constant beyond the ends. Empty → still air.
 struct WindSpec {
@@ -103,6 +120,11 @@ struct AeroSpec {
   double clp = 0.0;             ///< roll damping C_lp [1/rad], per (p b / 2V)
   double cmq = 0.0;             ///< pitch damping C_mq [1/rad], per (q b / 2V)
   double cnr = 0.0;             ///< yaw damping C_nr [1/rad]; = cmq unless given
+  /// Reference lengths of the damping terms (the usual convention: C_lp and C_nr with the span,
+  /// C_mq with the chord); empty → b. Each term is C · rate · ¼ ρ V S l² (aerodynamics.hpp).
+  std::optional<double> clp_length_m, cmq_length_m, cnr_length_m;
+  double clr = 0.0;             ///< cross term: roll moment due to yaw rate C_lr [1/rad], per (r l_p / 2V)
+  double cnp = 0.0;             ///< cross term: yaw moment due to roll rate C_np [1/rad], per (p l_r / 2V)
   double cl_delta = 0.0;        ///< fin-cant roll forcing C_lδ [1/rad] (CLDA)
   double fin_cant_rad = 0.0;    ///< δ_fin [rad] (DELTF)
   // Pseudo fin (2.4,9–12): an aerodynamic asymmetry.
@@ -193,6 +215,7 @@ struct Vehicle {
   LaunchSpec launch;
   AtmosphereSpec atmosphere;
   GravitySpec gravity;
+  EarthSpec earth;
   WindSpec wind;
   AeroSpec aero;
   Airframe airframe;

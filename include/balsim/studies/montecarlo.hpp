@@ -12,8 +12,11 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "balsim/model/vehicle.hpp"
 #include "balsim/sim/simulation.hpp"
@@ -30,6 +33,23 @@ struct Study {
   long samples = 0;
   std::string formulation_note;  ///< non-empty when the formulation was changed (see fly_nominal)
 };
+
+/// The integrator of every flight of a study, as the options of `balsim montecarlo` and
+/// `balsim envelope` (and balsim.montecarlo() in Python) give it; the defaults are the study
+/// defaults of docs/dispersion.md, "Integrator settings".
+struct StudyIntegrator {
+  std::string integrator = "erk";       ///< erk | cvode | rk4
+  std::string accuracy = "dispersion";  ///< cvode/erk preset (integrators/accuracy.hpp)
+  std::string erk_table = "cash-karp-6-4-5";
+  std::optional<double> rtol, atol, dt_burn, dt_coast;  ///< override the preset / the file's steps
+};
+/// The integrator settings of those options (InputError for an unknown preset or table).
+RunOptions study_run_options(const StudyIntegrator& in);
+/// Those settings as stats.json's "settings" (integrator, accuracy, table, rtol, atol, atol_groups).
+nlohmann::json study_settings_json(const StudyIntegrator& in, const RunOptions& run);
+
+/// Throws InputError (located at the section) when the spec disperses nothing.
+void check_something_dispersed(const DispersionSpec& spec);
 
 /// Resolves the formulation: an 'axisymmetric' / 'nonrolling' vehicle whose dispersions break
 /// the symmetry flies every sample (and the nominal) with 'general' (the same equations with the
@@ -61,6 +81,10 @@ struct RunnerOptions {
 /// Flies `indices` with `threads` worker threads; results are handed to on_line on the calling
 /// thread in completion order.
 void run_indices(const Study& s, const std::vector<std::uint64_t>& indices, const RunnerOptions& o);
+
+/// Every sample of the study flown in memory with `threads` workers: samples.csv's final text
+/// (header, then one line per sample in index order) — the bytes `balsim montecarlo` writes.
+std::string fly_samples(const Study& s, int threads);
 
 /// A parsed samples.csv.
 struct SampleTable {
