@@ -155,16 +155,25 @@ BOOST_AUTO_TEST_CASE(sigterm_removes_the_temporaries_and_keeps_the_old_set) {
   const fs::path out = d / "out";
   BOOST_REQUIRE(wait_status(spawn(sweep_cmd(out, 100, d / "log0"))) == 0);
   const std::string before = slurp(out / "cases.csv");
+  // A SIGTERM before the commit must leave the old set (t_stop 100); one that lands after the
+  // commit (the run ends in about half a second, so at 400 ms it may) leaves the new one (110),
+  // and the process still dies of SIGTERM. Either way: one complete set, no temporaries. The
+  // 150-ms kill lands mid-run, so the before-commit path is exercised at least once.
+  int killed_before_commit = 0;
   for (int ms : {150, 400}) {
     const pid_t pid = spawn(sweep_cmd(out, 110, d / "log"));
     std::this_thread::sleep_for(std::chrono::milliseconds(ms));
     ::kill(pid, SIGTERM);
     const int st = wait_status(pid);
-    BOOST_TEST(set_owner(out) > 0);
-    if (st == -SIGTERM) BOOST_TEST(set_owner(out) == 100);  // died before its commit: the old set
+    const int owner = set_owner(out);
+    BOOST_TEST((owner == 100 || owner == 110), "not one complete set after SIGTERM at " << ms << " ms");
+    if (st == -SIGTERM && owner == 100) {
+      ++killed_before_commit;
+      BOOST_TEST(slurp(out / "cases.csv") == before);  // the old set, unchanged
+    }
     BOOST_TEST(leftovers(d).empty(), "temporaries left after SIGTERM at " << ms << " ms");
   }
-  (void)before;
+  BOOST_TEST(killed_before_commit >= 1);
 }
 
 BOOST_AUTO_TEST_CASE(two_runs_into_one_directory_leave_one_of_them_whole) {
