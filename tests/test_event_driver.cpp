@@ -16,6 +16,7 @@
 #include "balsim/io/vehicle_yaml.hpp"
 #include "balsim/sim/simulation.hpp"
 #include "integrator_toys.hpp"
+#include "stepper_list.hpp"
 #include "vehicle_yaml_fixture.hpp"
 
 using namespace balsim;
@@ -25,28 +26,11 @@ using toys::make;
 namespace {
 
 /// Tight settings for each stepper (the closed forms below are then met to ≲ 1e-9).
-IntegratorSettings tight(IntegratorKind k, CvodeSettings::Method m = CvodeSettings::Method::Adams) {
-  IntegratorSettings s;
-  s.kind = k;
-  s.cvode.rtol = s.erk.rtol = 1e-12;
-  s.cvode.atol = s.erk.atol = 1e-12;
-  s.cvode.method = m;
-  s.rk4 = {0.01, 0.01, true};
-  return s;
-}
-struct CvodeAdams {
-  static IntegratorSettings settings() { return tight(IntegratorKind::Cvode); }
+struct Tight {
+  static constexpr double tol = 1e-12;   ///< rtol = atol
+  static constexpr double rk4_dt = 0.01; ///< [s]
 };
-struct CvodeBdf {
-  static IntegratorSettings settings() { return tight(IntegratorKind::Cvode, CvodeSettings::Method::Bdf); }
-};
-struct Erk {
-  static IntegratorSettings settings() { return tight(IntegratorKind::Erk); }
-};
-struct Rk4Aligned {
-  static IntegratorSettings settings() { return tight(IntegratorKind::Rk4); }
-};
-using Steppers = boost::mpl::list<CvodeAdams, CvodeBdf, Erk, Rk4Aligned>;
+using Steppers = testing::Steppers<Tight>;
 
 /// x'' = 0 in mode 0 ("held"), x'' = c·t in mode 1; "liftoff" g = c·t while held (exactly 0 at
 /// t0, > 0 after), 1 once free; its handler frees the body. Closed form: liftoff at t0 exactly,
@@ -257,7 +241,7 @@ struct BlowUp final : OdeSystem {
     d[1] = 0.0;
   }
 };
-using Adaptive = boost::mpl::list<CvodeAdams, CvodeBdf, Erk>;
+using Adaptive = boost::mpl::list<testing::CvodeAdams<Tight>, testing::CvodeBdf<Tight>, testing::Erk<Tight>>;
 }  // namespace
 
 BOOST_AUTO_TEST_CASE_TEMPLATE(solver_failure_names_time_and_worst_components, S, Adaptive) {

@@ -22,6 +22,7 @@
 #include "balsim/sim/simulation.hpp"
 #include "cli_helpers.hpp"
 #include "integrator_toys.hpp"
+#include "stepper_list.hpp"
 #include "vehicle_yaml_fixture.hpp"
 
 using namespace balsim;
@@ -31,28 +32,11 @@ namespace {
 constexpr double kWall = 1.0;      ///< the toy model's range: x ≤ 1 (x = t)
 constexpr double kRk4Step = 0.01;  ///< [s]
 
-IntegratorSettings settings(IntegratorKind k, CvodeSettings::Method m = CvodeSettings::Method::Adams) {
-  IntegratorSettings s;
-  s.kind = k;
-  s.cvode.rtol = s.erk.rtol = 1e-8;
-  s.cvode.atol = s.erk.atol = 1e-8;
-  s.cvode.method = m;
-  s.rk4 = {kRk4Step, kRk4Step, true};
-  return s;
-}
-struct CvodeAdams {
-  static IntegratorSettings get() { return settings(IntegratorKind::Cvode); }
+struct Tol {
+  static constexpr double tol = 1e-8;          ///< rtol = atol
+  static constexpr double rk4_dt = kRk4Step;   ///< [s]
 };
-struct CvodeBdf {
-  static IntegratorSettings get() { return settings(IntegratorKind::Cvode, CvodeSettings::Method::Bdf); }
-};
-struct Erk {
-  static IntegratorSettings get() { return settings(IntegratorKind::Erk); }
-};
-struct Rk4 {
-  static IntegratorSettings get() { return settings(IntegratorKind::Rk4); }
-};
-using Steppers = boost::mpl::list<CvodeAdams, CvodeBdf, Erk, Rk4>;
+using Steppers = testing::Steppers<Tol>;
 
 /// x' = 1, so x = t; with `rhs_wall` the rhs itself is undefined beyond x = 1.
 struct Ramp final : OdeSystem {
@@ -108,12 +92,12 @@ void check_ended_at_the_wall(const IntegrationResult& r, const Seen& seen, const
 BOOST_AUTO_TEST_CASE_TEMPLATE(an_event_function_outside_its_model_ends_the_run_on_the_last_good_state, S, Steppers) {
   Ramp sys;
   Seen seen;
-  const IntegrationResult r = fly(sys, /*throwing_event=*/true, S::get(), seen);
+  const IntegrationResult r = fly(sys, /*throwing_event=*/true, S::settings(), seen);
   check_ended_at_the_wall(r, seen, "watch model", /*range_status=*/true);
   // The root function sees every accepted step end, so the run ends no later than the first
   // step past the wall: the last good state is within one step of it. RK4: one 0.01-s step;
   // the adaptive steppers' steps on x' = 1 are longer and grow, hence no tighter bound there.
-  if (S::get().kind == IntegratorKind::Rk4) BOOST_TEST(r.t_final >= kWall - kRk4Step - 1e-12);
+  if (S::settings().kind == IntegratorKind::Rk4) BOOST_TEST(r.t_final >= kWall - kRk4Step - 1e-12);
   else BOOST_TEST(r.t_final > 0.0);
 }
 
@@ -121,11 +105,11 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(an_rhs_wall_ends_the_run_promptly, S, Steppers) {
   Ramp sys;
   sys.rhs_wall = true;
   Seen seen;
-  const IntegrationResult r = fly(sys, /*throwing_event=*/false, S::get(), seen);
+  const IntegrationResult r = fly(sys, /*throwing_event=*/false, S::settings(), seen);
   // CVODE Adams and RK4 end through the driver's model-range path. CVODE BDF's corrector and
   // ERK give up by themselves first (CV_CONV_FAILURE, ARK_UNREC_RHSFUNC_ERR), a solver failure
   // whose reason quotes the model's last message.
-  const IntegratorSettings s = S::get();
+  const IntegratorSettings s = S::settings();
   const bool range_status = s.kind == IntegratorKind::Rk4 ||
                             (s.kind == IntegratorKind::Cvode && s.cvode.method == CvodeSettings::Method::Adams);
   check_ended_at_the_wall(r, seen, "ramp model", range_status);
