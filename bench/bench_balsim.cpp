@@ -32,6 +32,8 @@
 //   [--dump=FILE]   (FILE: every trajectory row, %.17g: for bitwise before/after comparisons)
 //   valgrind --tool=callgrind --toggle-collect='balsim::integrate_cvode*'
 //       build/bench/bench_balsim --one-flight=robot9 --no-recorder
+// Instructions per rhs (callgrind, repeatable under load): bench_balsim --rhs-replay=robot9
+//   [--passes=N] replays bm_rhs's states; scripts/rhs-instructions.sh divides Ir by the calls.
 #include <benchmark/benchmark.h>
 
 #include <malloc.h>
@@ -603,11 +605,51 @@ int one_flight(int argc, char** argv) {
   return 0;
 }
 
+// ------------------------------------------------------------ --rhs-replay -------------
+
+/// Replays every recorded rhs call `passes` times. noinline: the callgrind region
+/// (--toggle-collect='*replay_rhs*'), so instructions / calls is the exact cost of one rhs.
+[[gnu::noinline]] double replay_rhs(const SixDof& sys, const RhsLog& L, int passes) {
+  std::vector<double> ydot(L.n);
+  double sum = 0.0;
+  for (int p = 0; p < passes; ++p)
+    for (std::size_t k = 0; k < L.size(); ++k) {
+      sys.rhs(L.t[k], ConstVec(&L.y[k * L.n], L.n), Vec(ydot), L.b[k]);
+      sum += ydot[0];
+    }
+  return sum;
+}
+
+/// bench_balsim --rhs-replay=robot9 [--passes=N]: the states of bm_rhs (every rhs call of the
+/// vehicle's CVODE flight at rtol 1e-10), each evaluated N times; prints the call count.
+///   valgrind --tool=callgrind --toggle-collect='*replay_rhs*' build/bench/bench_balsim --rhs-replay=robot9
+/// instructions per rhs = the collected Ir / calls (scripts/rhs-instructions.sh).
+int rhs_replay(int argc, char** argv) {
+  Config c{"robot9", std::nullopt, AttitudeRep::Quaternion};
+  int passes = 1;
+  for (int i = 1; i < argc; ++i) {
+    const char* r = nullptr;
+    if (starts(argv[i], "--rhs-replay=", &r)) c.vehicle = r;
+    else if (starts(argv[i], "--passes=", &r)) passes = std::atoi(r);
+    else {
+      std::fprintf(stderr, "unknown argument %s\n", argv[i]);
+      return 2;
+    }
+  }
+  const SixDof sys(make_vehicle(c));
+  const Recorded rec = record_cvode(sys, cvode_at(1e-10));
+  const double sum = replay_rhs(sys, rec.rhs, passes);
+  std::printf("%s: rhs calls %zu (checksum %.17g)\n", c.vehicle.c_str(), rec.rhs.size() * passes, sum);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  for (int i = 1; i < argc; ++i)
+  for (int i = 1; i < argc; ++i) {
     if (std::strncmp(argv[i], "--one-flight", 12) == 0) return one_flight(argc, argv);
+    if (std::strncmp(argv[i], "--rhs-replay", 12) == 0) return rhs_replay(argc, argv);
+  }
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
 #if defined(__VERSION__)

@@ -35,12 +35,20 @@ constexpr std::array<double, kLayers> kLapse_Kpm{-0.0065, 0.0,     0.0010, 0.002
 // g0'·M0/R* [K/m'], the hydrostatic constant of the 1976 pressure equations (33a, 33b).
 constexpr double kGMR = us1976::kG0 * us1976::kM0 / us1976::kRstar;
 
-/// Pressure at geopotential H inside a layer, from the layer's base values.
-double layer_pressure(const Layer& b, double H_m) {
+/// Pressure at geopotential H inside a layer, from the layer's base values (33a, 33b).
+/// The layer table is built with pow; every flight point (flight = true) writes (T_b/T)^e as
+/// exp(e·ln(T_b/T)): a log and an exp cost about 110 instructions against pow's 136 (glibc
+/// 2.36, callgrind). Round-off: with z = e·ln x, the log's and the product's rounding give
+/// |Δz| ≤ |z|·(1 + 1.04)·2⁻⁵³, which exp turns into a relative error |Δz| of the result, plus
+/// exp's and pow's own (≤ 1 ulp each). Inside the seven layers |z| = |ln(p/p_b)| ≤ 2.83
+/// (layer 5, 51 → 71 km'; 0.56 at −5 km), so the two forms differ by ≤ (2.83·2.04 + 2)·2⁻⁵³
+/// < 9e-16 relative (about 4 ulp); tests/test_rhs_kernels.cpp checks it over the whole range.
+/// Legacy1962's (2.9,2) keeps pow (its |z| reaches 30 near the T = 0 ceiling).
+double layer_pressure(const Layer& b, double H_m, bool flight = false) {
   const double dH = H_m - b.H_m;
   if (b.L_Kpm == 0.0) return b.p_Pa * std::exp(-kGMR * dH / b.T_K);
   const double T = b.T_K + b.L_Kpm * dH;
-  return b.p_Pa * std::pow(b.T_K / T, b.expo);
+  return b.p_Pa * (flight ? std::exp(b.expo * std::log(b.T_K / T)) : std::pow(b.T_K / T, b.expo));
 }
 
 /// The layer constants of base H_m with lapse rate L and base values T, p.
@@ -81,7 +89,7 @@ std::array<double, 2> us1976_tp(double h, std::array<double, 2>* slope = nullptr
   int i = kLayers - 1;
   while (i > 0 && H < t[i].H_m) --i;  // H < 0 (down to −5 km) extends layer 0; at a base: the layer above
   const Layer& b = t[i];
-  const std::array<double, 2> tp{b.T_K + b.L_Kpm * (H - b.H_m), layer_pressure(b, H)};
+  const std::array<double, 2> tp{b.T_K + b.L_Kpm * (H - b.H_m), layer_pressure(b, H, /*flight=*/true)};
   if (slope != nullptr) {
     const double r = us1976::kR0_m / (us1976::kR0_m + h);
     const double dHdh = r * r;

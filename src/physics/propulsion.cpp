@@ -175,6 +175,28 @@ void Propulsion::flows(double t_branch, double t, std::span<double> out) const {
   }
 }
 
+void Propulsion::add_stage(std::size_t i, double T_table, const Eigen::Vector3d& cg_R, ThrustOutput& out,
+                           double& latest_ignition) const noexcept {
+  const StageData& s = stages_[i];
+  out.any_burning = true;
+  if (s.t_ig >= latest_ignition) {  // most recently ignited; ties → the last listed
+    latest_ignition = s.t_ig;
+    out.plume_drag = s.plume_drag;
+    out.plume_normal = s.plume_normal;
+    out.plume_cp = s.plume_cp;
+  }
+  const double T = s.cthr * T_table;  // per motor
+  for (const MotorGeometry& m : s.layout.active()) {
+    const Eigen::Vector3d F = T * m.direction_B;                          // (A2,4)
+    const Eigen::Vector3d r = R_to_B(m.thrust_point_R - cg_R);           // (A2,6), (A2,8)
+    out.force_B += F;
+    Eigen::Vector3d arm = r.cross(F);                                    // (A2,7), (A2,9)
+    if (!s.offset_roll) arm.x() = 0.0;  // listing: EML = THR·TORQL·CFX only (seed 1250, 1490)
+    out.moment_B += arm + m.nozzle_torque_m * F;                         // + (A2,5)
+    out.thrust_N += std::abs(T);
+  }
+}
+
 void Propulsion::evaluate(double t_branch, double t, const Eigen::Vector3d& cg_R,
                           ThrustOutput& out, std::span<double> flow_per_stage) const {
   if (!flow_per_stage.empty() && flow_per_stage.size() < stages_.size())
@@ -188,25 +210,32 @@ void Propulsion::evaluate(double t_branch, double t, const Eigen::Vector3d& cg_R
     const bool on = table_thrust(s, t_branch, t, T_table, flowing);
     if (!flow_per_stage.empty())
       flow_per_stage[i] = on && flowing ? s.n_motors * T_table / (s.isp_g0 * s.cthrt) : 0.0;
-    if (!on) continue;
-    out.any_burning = true;
-    if (s.t_ig >= latest_ignition) {  // most recently ignited; ties → the last listed
-      latest_ignition = s.t_ig;
-      out.plume_drag = s.plume_drag;
-      out.plume_normal = s.plume_normal;
-      out.plume_cp = s.plume_cp;
-    }
-    const double T = s.cthr * T_table;  // per motor
-    for (const MotorGeometry& m : s.layout.active()) {
-      const Eigen::Vector3d F = T * m.direction_B;                          // (A2,4)
-      const Eigen::Vector3d r = R_to_B(m.thrust_point_R - cg_R);           // (A2,6), (A2,8)
-      out.force_B += F;
-      Eigen::Vector3d arm = r.cross(F);                                    // (A2,7), (A2,9)
-      if (!s.offset_roll) arm.x() = 0.0;  // listing: EML = THR·TORQL·CFX only (seed 1250, 1490)
-      out.moment_B += arm + m.nozzle_torque_m * F;                         // + (A2,5)
-      out.thrust_N += std::abs(T);
-    }
+    if (on) add_stage(i, T_table, cg_R, out, latest_ignition);
   }
+}
+
+void Propulsion::read(double t_branch, double t, std::span<StageReading> readings,
+                      std::span<double> flow_per_stage) const {
+  if (readings.size() < stages_.size() || flow_per_stage.size() < stages_.size())
+    throw std::invalid_argument("Propulsion::read: readings or flow_per_stage shorter than stage count");
+  for (std::size_t i = 0; i < stages_.size(); ++i) {
+    const StageData& s = stages_[i];
+    StageReading& r = readings[i];
+    r.table_N = 0.0;
+    r.flowing = false;
+    r.on = table_thrust(s, t_branch, t, r.table_N, r.flowing);
+    flow_per_stage[i] = r.on && r.flowing ? s.n_motors * r.table_N / (s.isp_g0 * s.cthrt) : 0.0;  // as flows()
+  }
+}
+
+void Propulsion::evaluate(std::span<const StageReading> readings, const Eigen::Vector3d& cg_R,
+                          ThrustOutput& out) const {
+  if (readings.size() < stages_.size())
+    throw std::invalid_argument("Propulsion::evaluate: readings shorter than stage count");
+  out = ThrustOutput{};
+  double latest_ignition = -kInf;
+  for (std::size_t i = 0; i < stages_.size(); ++i)
+    if (readings[i].on) add_stage(i, readings[i].table_N, cg_R, out, latest_ignition);
 }
 
 std::vector<double> Propulsion::discontinuity_times() const {

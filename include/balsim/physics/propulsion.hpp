@@ -67,6 +67,14 @@ struct ThrustOutput {
   double plume_drag = 1.0, plume_normal = 1.0, plume_cp = 1.0;
 };
 
+/// One stage's reading of its thrust table on a branch at t (Propulsion::read()): what flows()
+/// and evaluate() both need, so that the rhs searches each table once.
+struct StageReading {
+  double table_N = 0.0;  ///< T_table on the branch's linear piece, evaluated at t [N] (one motor, before CTHR)
+  bool on = false;       ///< burning on the branch (t_ig ≤ t_branch < t_bo, not failed)
+  bool flowing = false;  ///< propellant still flowing on the branch (t_branch < t_ex)
+};
+
 class Propulsion {
  public:
   /// Throws InputError (key `stages[i]…` / `motor_types[k]…`) for a bad motor type index or
@@ -89,6 +97,16 @@ class Propulsion {
   /// [kg/s] (std::invalid_argument if too short). No allocation.
   void evaluate(double t_branch, double t, const Eigen::Vector3d& cg_R, ThrustOutput& out,
                 std::span<double> flow_per_stage) const;
+
+  /// Each stage's table reading on the branch t_branch at t into readings[0 … stage_count()−1],
+  /// and its flow — exactly flows() — into flow_per_stage. std::invalid_argument if either is
+  /// shorter than stage_count(). No allocation.
+  void read(double t_branch, double t, std::span<StageReading> readings, std::span<double> flow_per_stage) const;
+
+  /// evaluate() from the readings read() gave at the same (t_branch, t): the same thrust force,
+  /// moment and plume factors bit for bit, without searching the tables again.
+  /// std::invalid_argument if `readings` is shorter than stage_count(). No allocation.
+  void evaluate(std::span<const StageReading> readings, const Eigen::Vector3d& cg_R, ThrustOutput& out) const;
 
   /// Every ignition, burnout, exhaustion and table breakpoint t_ig + CTHRT·τ_k of the
   /// non-failed stages, sorted; times closer than 1e-12·max(1, |t|) are merged (the first kept).
@@ -139,6 +157,10 @@ class Propulsion {
   /// Table thrust of stage s on the branch t_branch, evaluated at t; false if not burning.
   static bool table_thrust(const StageData& s, double t_branch, double t, double& T_table,
                            bool& flowing) noexcept;
+  /// Stage i's burning motors at table thrust T_table added to out (force, moment about cg_R,
+  /// thrust, plume factors of the latest ignition so far, tracked in latest_ignition).
+  void add_stage(std::size_t i, double T_table, const Eigen::Vector3d& cg_R, ThrustOutput& out,
+                 double& latest_ignition) const noexcept;
 
   std::vector<StageData> stages_;
   std::vector<std::string> warnings_;
