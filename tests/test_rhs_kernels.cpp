@@ -1,4 +1,4 @@
-// The rhs's cheaper kernels against the forms they replace (docs/integrators.md, "The rhs cost"):
+// The rhs's cheaper kernels against the forms they replace (docs/performance.md §1d):
 //   * flow_angle(a, b) = atan(a/b) against atan2(a, b), b ≥ 0, over the whole range of quotients:
 //     ≤ 3 ulp apart (the bound in include/balsim/physics/flow_angle.hpp is 2.5 ulp);
 //   * the US 1976 pressure at a flight point, exp(e·ln(T_b/T)), against (33a) with pow over

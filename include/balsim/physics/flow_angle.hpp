@@ -6,7 +6,7 @@
 // (glibc 2.36, x86-64: about 66 against 155 instructions a call, callgrind); everything else
 // (b = 0, a/b overflowing, infinities, NaN) is left to atan2 itself.
 //
-// Round-off (docs/integrators.md, "The rhs cost"): with r̂ = fl(a/b) = r(1 + δ), |δ| ≤ 2⁻⁵³,
+// Round-off (docs/performance.md §1d): with r̂ = fl(a/b) = r(1 + δ), |δ| ≤ 2⁻⁵³,
 // atan(r̂) = atan(r)(1 + κδ) to first order with κ = r/((1 + r²) atan r) ∈ (0, 1] (since
 // |atan r| ≥ |r|/(1 + r²)), so the quotient adds at most half an ulp of relative error; with
 // atan and atan2 each within 1 ulp of the exact value, the two forms differ by at most
