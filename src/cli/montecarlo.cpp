@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "balsim/cli/commands.hpp"
+#include "option_checks.hpp"
 #include "balsim/error.hpp"
 #include "balsim/io/dispersion_yaml.hpp"
 #include "balsim/io/output.hpp"
@@ -20,6 +21,7 @@
 #include "balsim/studies/montecarlo.hpp"
 #include "balsim/studies/report.hpp"
 #include "mpi_world.hpp"
+#include "progress.hpp"
 #include "study_common.hpp"
 
 namespace balsim::cli {
@@ -45,29 +47,6 @@ std::uint64_t fnv1a(const std::string& s) {
   return h;
 }
 
-/// The progress line (terminal only).
-class Progress {
- public:
-  Progress(bool on, long total) : on_(on), total_(total), t0_(std::chrono::steady_clock::now()) {}
-  void tick() {
-    ++done_;
-    if (!on_) return;
-    const auto now = std::chrono::steady_clock::now();
-    if (now - last_ < std::chrono::milliseconds(200) && done_ != total_) return;
-    last_ = now;
-    const double s = std::chrono::duration<double>(now - t0_).count();
-    const double rate = s > 0 ? static_cast<double>(done_) / s : 0.0;
-    std::fprintf(stderr, "\r%ld/%ld samples, %.0f /s, ETA %.0f s   ", done_, total_, rate,
-                 rate > 0 ? static_cast<double>(total_ - done_) / rate : 0.0);
-    if (done_ == total_) std::fprintf(stderr, "\n");
-  }
-
- private:
-  bool on_;
-  long total_, done_ = 0;
-  std::chrono::steady_clock::time_point t0_, last_{};
-};
-
 int cmd_montecarlo(const McArgs& a) {
   MpiWorld& mpi = MpiWorld::get();
   const bool root = mpi.rank() == 0;
@@ -80,10 +59,7 @@ int cmd_montecarlo(const McArgs& a) {
   st.seed = a.seed;
   st.samples = a.samples;
   st.formulation_note = resolve_formulation(st.nominal, st.spec);
-  if (st.spec.parameters.empty() && !st.spec.wind.active() && !st.spec.atmosphere.temperature_pct &&
-      !st.spec.atmosphere.pressure_pct && st.spec.failures.empty())
-    throw InputError(st.spec.source, 0, 0, "dispersions", "nothing is dispersed; expected parameters, wind, "
-                                                          "atmosphere or failures");
+  check_something_dispersed(st.spec);
   const fs::path dir = a.output_dir.empty() ? fs::path("out") / (fs::path(a.in.vehicle).stem().string() + "_mc")
                                             : fs::path(a.output_dir);
   const int threads = a.threads > 0 ? a.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -94,7 +70,6 @@ int cmd_montecarlo(const McArgs& a) {
                                    {"fingerprint", fmt::format("{:016x}", fnv1a(ls.fingerprint))},
                                    {"vehicle", a.in.vehicle},
                                    {"dispersions", st.spec.source}};
-  const bool tty = !a.in.quiet && isatty(STDERR_FILENO);
 
   // Rank 0 owns the files; the pending list goes to every rank.
   std::vector<std::uint64_t> pending;
@@ -132,12 +107,12 @@ int cmd_montecarlo(const McArgs& a) {
   for (std::size_t k = 0; k < pending.size(); ++k)
     if (static_cast<int>(k % static_cast<std::size_t>(mpi.size())) == mpi.rank()) mine.push_back(pending[k]);
 
-  Progress progress(tty && root, static_cast<long>(pending.size()));
+  Progress progress("montecarlo", static_cast<long>(pending.size()), a.in.quiet || !root);
   const auto append = [&](const std::string& line) {
     std::fwrite(line.data(), 1, line.size(), out);
     std::fputc('\n', out);
     std::fflush(out);  // each finished sample is on disk before the next
-    progress.tick();
+    progress.done();
   };
   const auto t0 = std::chrono::steady_clock::now();
   RunnerOptions ro;
@@ -154,6 +129,7 @@ int cmd_montecarlo(const McArgs& a) {
     return 0;
   }
   mpi.finish_receiving(append);
+  progress.finish();
   std::fclose(out);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
@@ -165,12 +141,9 @@ int cmd_montecarlo(const McArgs& a) {
   for (const auto& l : j.lines) text += l + "\n";
   write_file_atomic(csv, text);
 
-  const FlightEngine engine(st.run, st.nominal.launch.psi0_rad);
-  const Outcome nominal = engine.fly(st.nominal);
-  const SampleTable table = parse_samples(text);
-  nlohmann::json stats = study_stats(table, st, nominal, a.confidence);
-  stats["settings"] = study_settings_json(a.in, st.run);  // no thread or rank count: the files do not depend on them
+  nlohmann::json stats = montecarlo_stats(text, st, a.confidence, study_settings_json(a.in, st.run));
   if (a.method == "linear") {
+    const FlightEngine engine(st.run, st.nominal.launch.psi0_rad);
     const LinearStudy lin = linear_study(st, engine);
     nlohmann::json lj = linear_json(lin, stats);
     write_file_atomic(dir / "linear.json", lj.dump(2) + "\n");
@@ -203,9 +176,9 @@ void register_montecarlo(CLI::App& app, Commands& out) {
   auto a = std::make_shared<McArgs>();
   CLI::App* cmd = app.add_subcommand("montecarlo", "Monte Carlo dispersion study (docs/dispersion.md)");
   add_study_options(*cmd, a->in);
-  cmd->add_option("--samples,-n", a->samples, "number of samples")->required()->check(CLI::PositiveNumber);
+  cmd->add_option("--samples,-n", a->samples, "number of samples")->required()->check(positive_number());
   cmd->add_option("--seed", a->seed, "seed (sample i's draws depend only on seed and i; default 1)");
-  cmd->add_option("--threads,-j", a->threads, "worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--threads,-j", a->threads, "worker threads (default: all cores)")->check(non_negative_number());
   cmd->add_option("--output-dir", a->output_dir, "where to write (default out/<file stem>_mc)");
   cmd->add_flag("--resume", a->resume, "fly only the samples missing from DIR/samples.csv (same study)");
   cmd->add_option("--method", a->method,
@@ -213,7 +186,7 @@ void register_montecarlo(CLI::App& app, Commands& out) {
                   "(central differences, J S J^T) to the Monte Carlo run: linear.json, ellipses in footprint.png")
       ->check(CLI::IsMember({"montecarlo", "linear"}));
   cmd->add_option("--confidence", a->confidence, "confidence of every interval (default 0.95)")
-      ->check(CLI::Range(0.5, 0.9999));
+      ->check(number_range(0.5, 0.9999));
   cmd->footer("Writes DIR/samples.csv (appended as samples finish; sorted at the end), DIR/run.json,\n"
               "DIR/stats.json, DIR/footprint.png, DIR/histograms.png. With MPI: mpirun -np K balsim montecarlo ...\n"
               "(rank 0 writes). Exit 0 ok, 2 bad input (nothing written), 1 other errors.");

@@ -4,9 +4,12 @@
 #include <algorithm>
 #include <filesystem>
 #include <iostream>
+#include <set>
 
 #include "balsim/balsim.hpp"
 #include "balsim/cli/commands.hpp"
+#include "option_checks.hpp"
+#include "progress.hpp"
 #include "balsim/error.hpp"
 #include "balsim/integrators/erk_integrator.hpp"
 #include "balsim/integrators/integrator.hpp"
@@ -17,6 +20,7 @@
 #include "balsim/io/vehicle_loader.hpp"
 #include "balsim/sim/error_estimate.hpp"
 #include "balsim/sim/cases.hpp"
+#include "balsim/sim/sanity.hpp"
 #include "balsim/sim/simulation.hpp"
 #include "run_checks.hpp"
 
@@ -29,7 +33,7 @@ struct RunArgs {
   std::string erk_table;  // --erk-table; "": ErkSettings' default
   std::optional<double> rtol, atol, dt_burn, dt_coast, sample_dt, t_stop;
   std::string accuracy;
-  std::optional<long> max_steps;
+  std::optional<long> max_steps, step_budget, event_rows;
   bool no_align = false;
   std::string formulation, attitude;
   std::string physics;  // --physics balsim|listing1983; "": the vehicle file's
@@ -58,26 +62,32 @@ void add_run_options(CLI::App& cmd, RunArgs& a) {
       ->check(CLI::IsMember({"adams", "bdf"}));
   // Upper bounds: balsim/io/run_limits.hpp (beyond them CVODE's first step leaves every model).
   cmd.add_option("--rtol", a.rtol, "cvode/erk relative tolerance (default 1e-10, at most 0.1)")
-      ->check(CLI::PositiveNumber & CLI::Range(0.0, kMaxRtol));
+      ->check(positive_at_most(kMaxRtol));
   cmd.add_option("--atol", a.atol, "cvode/erk absolute tolerance, SI units, every component (default 1e-8, at most 1)")
-      ->check(CLI::PositiveNumber & CLI::Range(0.0, kMaxAtol));
+      ->check(positive_at_most(kMaxAtol));
   cmd.add_option("--accuracy", a.accuracy,
                  "cvode/erk tolerance preset: dispersion (impact error <= 1 m) | reference (position error <= 1 mm; "
                  "cvode's default) | extreme (<= 0.05 mm); --rtol/--atol override it (docs/integrators.md)")
       ->check(CLI::IsMember({"dispersion", "reference", "extreme"}));
   cmd.add_option("--max-steps", a.max_steps,
                  "cvode/erk: most steps between two output times (default 2000000, at most 1000000000)")
-      ->check(CLI::Range(1L, kMaxCvodeSteps));
+      ->check(number_range(1L, kMaxCvodeSteps));
+  cmd.add_option("--step-budget", a.step_budget,
+                 "cvode/erk: most steps of the whole flight (default 10000000, about 20 s; a normal flight takes\n"
+                 "1e3-1e5): a diverging flight ends with status run_limit, exit 3, its trajectory kept")
+      ->check(number_range(1, 1e9));
+  cmd.add_option("--event-rows", a.event_rows, "most event rows of a flight (default 100000; status run_limit beyond)")
+      ->check(number_range(1, 1e7));
   cmd.add_option("--dt-burn", a.dt_burn, "rk4 step while any motor burns [s] (DEL2; default from the vehicle file)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number());
   cmd.add_option("--dt-coast", a.dt_coast, "rk4 step otherwise [s] (DEL1; default from the vehicle file)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number());
   cmd.add_flag("--no-align", a.no_align,
                "rk4: let steps straddle ignition, burnout and thrust-table breakpoints (as BALSIM did)");
   cmd.add_option("--sample-dt", a.sample_dt, "output interval [s] (default from the vehicle file)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number());
   cmd.add_option("--t-stop", a.t_stop, "time limit [s] (TSTOP; default from the vehicle file)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number());
   cmd.add_option("--formulation", a.formulation, "general | axisymmetric | nonrolling (NOROL -1/0/1)")
       ->check(CLI::IsMember({"general", "axisymmetric", "nonrolling"}));
   cmd.add_option("--attitude", a.attitude, "quaternion (default) | euler (default with --integrator legacy)")
@@ -90,7 +100,7 @@ void add_run_options(CLI::App& cmd, RunArgs& a) {
   cmd.add_option("--tables", a.tables,
                  "write tables 1..N (0-6) of the 1983 program's OUTPU to DIR/tables.txt, at the sample interval\n"
                  "(default: a deck's NCOUT = IJ gives N = J; YAML: none); docs/output-tables.md")
-      ->check(CLI::Range(0, 6));
+      ->check(number_range(0, 6));
   cmd.add_option("--units", a.units, "units of tables.txt and the summary table: metric | imperial\n"
                                      "(default: a deck's NCOUT >= 10 metric, else imperial; YAML: metric)")
       ->check(CLI::IsMember({"metric", "imperial"}));
@@ -126,6 +136,8 @@ FlyOptions fly_options(const RunArgs& a) {
   o.formulation = a.formulation;
   o.attitude = a.attitude;
   o.physics = a.physics;
+  o.step_budget = a.step_budget;
+  o.event_rows = a.event_rows;
   return o;
 }
 
@@ -160,6 +172,7 @@ struct CaseOutput {
   std::string case_name;  ///< "" for the one case of a file without cases
   int tables = 0;         ///< OUTPU tables 1..tables to tables.txt
   UnitSystem units = UnitSystem::Metric;
+  Progress* progress = nullptr;  ///< the progress line of a run of several cases (cleared before printing)
 };
 
 /// Flies one case (command-line overrides applied) and writes its files to `dir`; returns the
@@ -189,8 +202,12 @@ int run_case(const RunArgs& a, const Vehicle& v, OutputSet& files, const fs::pat
   if (out.tables > 0 && !r.rows.empty()) files.write(sub / "tables.txt", tables_text(sys, r, out.tables, out.units, out.case_name));
   summary_out = r.summary;
 
+  if (out.progress) out.progress->clear();
   if (r.summary.failed()) {
-    std::cerr << "balsim: " << (r.summary.status == "model_range" ? "out of model range: " : "solver failure: ")
+    std::cerr << "balsim: "
+              << (r.summary.status == "model_range" ? "out of model range: "
+                  : r.summary.status == "run_limit" ? "stopped: "
+                                                    : "solver failure: ")
               << r.summary.message << "\n";
     const auto names = sys.layout().names();
     std::cerr << fmt::format("balsim: last good state at t = {:.17g} s:", r.integration.t_final);
@@ -219,9 +236,14 @@ int cmd_run(const RunArgs& a) {
     throw InputError("--error-estimate", "not available for the legacy integrator (use cvode, erk or rk4)");
   CaseSet set = load_cases(a.vehicle);
   const OptionKeys options = option_keys(a);
+  std::set<std::string> warned;  // each warning once, however many cases share it
   for (RunCase& c : set.cases) {
     apply_fly_options(fly_options(a), c.vehicle);
     check_case(c, set.named, options);
+    for (const std::string& w : sanity_warnings(c.vehicle))  // at load time, before anything flies
+      if (warned.insert(w).second)
+        std::cerr << "balsim: warning: " << a.vehicle << (set.named ? " (case " + c.name + ")" : "") << ": " << w
+                  << "\n";
   }
   CaseOutput out;
   out.tables = a.tables >= 0 ? a.tables : set.deck_ncout ? ncout_tables(*set.deck_ncout) : 0;
@@ -233,12 +255,17 @@ int cmd_run(const RunArgs& a) {
   OutputSet files(root);  // the whole run's files appear together (balsim/io/output_set.hpp)
   std::vector<CaseOutcome> outcomes;
   int status = 0;
+  Progress progress("run", static_cast<long>(set.cases.size()), a.quiet || !set.named);
+  out.progress = &progress;
   for (const RunCase& c : set.cases) {
     out.case_name = set.named ? c.name : "";
+    progress.starting("case " + c.name);
     FlightSummary s;
     status = std::max(status, run_case(a, c.vehicle, files, set.named ? fs::path(c.name) : fs::path(), out, s));
+    progress.done("case " + c.name);
     outcomes.push_back({c.name, s});
   }
+  progress.finish();
   files.write("cases.csv", cases_csv(outcomes));
   files.commit();
   if (a.plots)  // after the commit: the plots read the files in place

@@ -11,6 +11,7 @@
 #include "balsim/integrators/integrator.hpp"
 #include "balsim/integrators/session.hpp"
 #include "balsim/legacy/legacy_loop.hpp"
+#include "balsim/sim/sanity.hpp"
 
 namespace balsim {
 
@@ -207,6 +208,8 @@ FlightResult simulate(const SixDof& sys, const RunOptions& opt, IntegratorSessio
   FlightResult res;
   res.warnings = sys.propulsion().warnings();
   Problem p = make_problem(sys, opt.sample_dt);
+  p.budget = opt.budget;
+  if (p.budget.max_steps == 0 && integrator_info(opt.integrator).adaptive) p.budget.max_steps = kDefaultStepBudget;
 
   auto& sum = res.summary;
   std::vector<double> row;
@@ -263,10 +266,14 @@ FlightResult simulate(const SixDof& sys, const RunOptions& opt, IntegratorSessio
             st.burnout_speed_mps = speed(fp);
             st.burnout_altitude_m = fp.altitude_m;
             st.burnout_mach = fp.aero.mach;
+            st.burnout_static_margin_cal = static_margin_calibres(fp.aero.xcp_m, fp.mass.cg_R.x(), v.aero.ref_diameter_m);
           }
       }
     }
-    if (r.kind == RecordKind::Initial) sum.initial_mass_kg = fp.mass.mass_kg;
+    if (r.kind == RecordKind::Initial) {
+      sum.initial_mass_kg = fp.mass.mass_kg;
+      sum.launch_static_margin_cal = static_margin_calibres(fp.aero.xcp_m, fp.mass.cg_R.x(), v.aero.ref_diameter_m);
+    }
     if (r.kind == RecordKind::Final) fill_final(fp, r.t);
   };
   for (std::size_t i = 0; i < v.stages.size(); ++i) {
@@ -358,6 +365,10 @@ FlightResult simulate(const SixDof& sys, const RunOptions& opt, IntegratorSessio
                   " s; the trajectory up to there is kept (docs/models/flight-limits.md)";
   } else if (res.integration.status == Status::SolverFailure && is_left_model_range(why)) {
     sum.status = "model_range";  // a fixed step (rk4, the 1983 loop) left a model's range
+  } else if (res.integration.status == Status::SolverFailure && why.rfind(kRunLimitMessage, 0) == 0) {
+    sum.status = "run_limit";
+    sum.message = why + "; the flight is probably diverging (a damping coefficient clp, cmq or cnr of the wrong "
+                        "sign?); the trajectory up to there is kept (--step-budget, --event-rows raise the limits)";
   }
   return res;
 }

@@ -14,6 +14,8 @@
 #include <thread>
 
 #include "balsim/error.hpp"
+#include "balsim/integrators/accuracy.hpp"
+#include "balsim/integrators/erk_integrator.hpp"
 
 namespace balsim::studies {
 
@@ -212,6 +214,65 @@ SampleTable parse_samples(const std::string& text) {
     t.reason.push_back(f[rs]);
   }
   return t;
+}
+
+void check_something_dispersed(const DispersionSpec& spec) {
+  if (spec.parameters.empty() && !spec.wind.active() && !spec.atmosphere.temperature_pct &&
+      !spec.atmosphere.pressure_pct && spec.failures.empty())
+    throw InputError(spec.source, 0, 0, "dispersions", "nothing is dispersed; expected parameters, wind, "
+                                                       "atmosphere or failures");
+}
+
+std::string fly_samples(const Study& s, int threads) {
+  std::vector<std::uint64_t> all(static_cast<std::size_t>(s.samples));
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
+  std::vector<std::string> lines(all.size());
+  RunnerOptions o;
+  o.threads = threads;
+  o.on_line = [&](std::uint64_t i, const std::string& line) { lines[i] = line; };
+  run_indices(s, all, o);
+  std::string text = samples_header(s) + "\n";
+  for (const auto& l : lines) text += l + "\n";
+  return text;
+}
+
+RunOptions study_run_options(const StudyIntegrator& in) {
+  // Study defaults (docs/dispersion.md, "Integrator settings"): ERK (Cash–Karp 5(4)) at the
+  // dispersion preset, whose impact error stays below 1 m on every shipped vehicle
+  // (docs/integrators.md) and across dispersed samples (bench/bench_montecarlo --impact-error).
+  RunOptions run;
+  run.integrator = in.integrator == "rk4" ? IntegratorKind::Rk4 : in.integrator == "cvode" ? IntegratorKind::Cvode
+                                                                                          : IntegratorKind::Erk;
+  const AccuracyPreset* a = accuracy_preset(in.accuracy);
+  if (!a) throw InputError("accuracy", "got '" + in.accuracy + "'; expected " + accuracy_names());
+  apply_accuracy(*a, run.cvode, run.erk);
+  run.erk.table = in.erk_table;
+  if (in.rtol) run.cvode.rtol = run.erk.rtol = *in.rtol;
+  if (in.atol) {
+    run.cvode.atol = run.erk.atol = *in.atol;
+    run.cvode.atol_groups.reset();
+    run.erk.atol_groups.reset();
+  }
+  validate_erk_settings(run.erk);
+  if (in.dt_burn) run.rk4.dt_burn = *in.dt_burn;
+  if (in.dt_coast) run.rk4.dt_coast = *in.dt_coast;
+  return run;
+}
+
+nlohmann::json study_settings_json(const StudyIntegrator& in, const RunOptions& run) {
+  nlohmann::json j = {{"integrator", in.integrator}};
+  if (run.integrator == IntegratorKind::Rk4) return j;
+  const bool erk = run.integrator == IntegratorKind::Erk;
+  const double rtol = erk ? run.erk.rtol : run.cvode.rtol, atol = erk ? run.erk.atol : run.cvode.atol;
+  const auto& g = erk ? run.erk.atol_groups : run.cvode.atol_groups;
+  if (!in.rtol && !in.atol) j["accuracy"] = in.accuracy;
+  if (erk) j["table"] = run.erk.table;
+  j["rtol"] = rtol;
+  j["atol"] = atol;
+  if (g && !g->is_uniform())
+    j["atol_groups"] = {{"position_m", g->position_m}, {"velocity_mps", g->velocity_mps},
+                        {"rate_radps", g->rate_radps}, {"attitude", g->attitude}, {"propellant_kg", g->propellant_kg}};
+  return j;
 }
 
 }  // namespace balsim::studies

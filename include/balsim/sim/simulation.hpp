@@ -15,6 +15,7 @@
 // The time limit TSTOP ends the run with status "time_limit".
 #pragma once
 
+#include <cmath>
 #include <optional>
 #include <string>
 #include <vector>
@@ -24,6 +25,13 @@
 #include "balsim/integrators/settings.hpp"
 
 namespace balsim {
+
+/// Default bounds on one flight's work (RunOptions::budget; docs/vehicle-format.md, "Run
+/// limits"): 10 million CVODE/ERK steps (about 20 s of CPU; a normal flight takes 1e3–1e5) and
+/// 100 000 event rows (about 220 MB in memory; a normal flight records tens, a diverging one
+/// hundreds of max_mach/max_qbar rows per second of flight).
+inline constexpr long kDefaultStepBudget = 10000000;
+inline constexpr std::size_t kDefaultEventRows = 100000;
 
 struct RunOptions {
   IntegratorKind integrator = IntegratorKind::Cvode;
@@ -35,6 +43,10 @@ struct RunOptions {
   /// false → summary only: sample rows are neither evaluated nor kept (events, start and end
   /// still are), for studies that need only FlightSummary. CVODE's steps do not depend on it.
   bool record_rows = true;
+  /// Bounds on the run's work; reaching one ends it with status "run_limit" (a failure, exit 3).
+  /// max_steps 0 → kDefaultStepBudget for cvode/erk and none for the fixed-step methods (whose
+  /// steps the run limits bound before the run: t_stop / dt ≤ kMaxFixedSteps).
+  RunBudget budget{0, kDefaultEventRows, 0.0};
 };
 
 /// One column of the trajectory table.
@@ -69,6 +81,8 @@ struct StageSummary {
   bool failed = false;
   double ignition_time_s = 0.0;
   std::optional<double> burnout_time_s, burnout_speed_mps, burnout_altitude_m, burnout_mach;
+  /// (x_cp − x_cg)/b [calibres] just after burnout (sim/sanity.hpp; + = cp behind the cg).
+  std::optional<double> burnout_static_margin_cal;
 };
 
 /// Names of the terminal state events at the atmosphere's flight range (status "model_range").
@@ -78,7 +92,8 @@ inline constexpr const char* kModelFloorEvent = "model_floor";
 struct FlightSummary {
   /// "ok" (termination altitude reached), "time_limit" (TSTOP), "model_range" (the flight reached
   /// the end of a model's range: the atmosphere's ceiling or floor, or a fixed step left a model's
-  /// range), "solver_failure". The last two are failures (failed(): exit 3, rows kept).
+  /// range), "run_limit" (RunOptions::budget reached: the flight is probably diverging),
+  /// "solver_failure". The last three are failures (failed(): exit 3, rows kept).
   std::string status;
   std::string message;
   double range_m = 0.0, cross_range_m = 0.0;
@@ -91,12 +106,17 @@ struct FlightSummary {
   std::optional<double> rail_exit_time_s, rail_exit_speed_mps;
   std::optional<double> liftoff_time_s;
   double initial_mass_kg = 0.0, final_mass_kg = 0.0, propellant_loaded_kg = 0.0;
+  /// (x_cp − x_cg)/b [calibres] at t = 0 (the cp at the launch Mach, with the factors of the
+  /// motors burning then): + = the cp behind the cg, statically stable.
+  double launch_static_margin_cal = 0.0;
   std::vector<StageSummary> stages;
   /// Legacy loop: range_m (= final XI, XIO included), flight_time_s, apogee_m/_time_s (largest
   /// ALT at full steps), max_mach, max_qbar_pa (full steps) are the listing's own (OUTAB) values.
   bool listing_values = false;
-  /// The flight did not end normally ("model_range" or "solver_failure"): exit 3.
-  bool failed() const { return status == "model_range" || status == "solver_failure"; }
+  /// Ground range [m]: the horizontal distance from the launch point, hypot(range_m, cross_range_m).
+  double ground_range_m() const { return std::hypot(range_m, cross_range_m); }
+  /// The flight did not end normally ("model_range", "run_limit" or "solver_failure"): exit 3.
+  bool failed() const { return status == "model_range" || status == "solver_failure" || status == "run_limit"; }
 };
 
 struct FlightResult {
