@@ -164,6 +164,9 @@ void SixDof::evaluate_impl(double t, ConstVec y, const Branch& branch, FlightPoi
   const StateLayout& S = layout_;
   const Formulation form = vehicle_.sim.formulation;
   const bool nonrolling = form == Formulation::Nonrolling;
+  // rhs() alone (a derivative, no flight point kept): the quantities only events and outputs
+  // read — fp.accel_I, fp.rail_s_m — are skipped too; evaluate_dynamics() (no ydot) keeps them.
+  const bool bare = rhs_only && !ydot.empty();
   const double tb = branch.select(t);
   fp.t = t;
   fp.mode = static_cast<LaunchMode>(branch.mode);
@@ -198,7 +201,7 @@ void SixDof::evaluate_impl(double t, ConstVec y, const Branch& branch, FlightPoi
   fp.altitude_m = fp.earth.altitude_m;
   fp.height_m = fp.earth.height_m;
   fp.hdot_mps = earth_.climb_rate(fp.earth, fp.v_I);
-  fp.rail_s_m = rail_distance(vehicle_.launch, fp.r_I);
+  if (!bare) fp.rail_s_m = rail_distance(vehicle_.launch, fp.r_I);  // outputs only (events take it from y)
 
   // --- environment (2.8), (2.9) ---
   // Outside the flight range the atmosphere is held at its limit for trial stages only: the
@@ -223,10 +226,13 @@ void SixDof::evaluate_impl(double t, ConstVec y, const Branch& branch, FlightPoi
     fp.mass = *supplied->mass;
     fp.thrust = *supplied->thrust;
   } else {
-    propulsion_->flows(tb, t, std::span<double>(fp.flow_kgps.data(), ns));
+    // Each thrust table is read once: the flows for the mass properties, then the thrust about
+    // their cg from the same readings.
+    std::array<StageReading, kMaxStages> readings;
+    propulsion_->read(tb, t, std::span<StageReading>(readings.data(), ns), std::span<double>(fp.flow_kgps.data(), ns));
     mass_->evaluate(std::span<const double>(mp.data(), ns), std::span<const double>(fp.flow_kgps.data(), ns),
                     fp.mass);
-    propulsion_->evaluate(tb, t, fp.mass.cg_R, fp.thrust, std::span<double>(fp.flow_kgps.data(), ns));
+    propulsion_->evaluate(std::span<const StageReading>(readings.data(), ns), fp.mass.cg_R, fp.thrust);
   }
 
   // --- aerodynamics (2.4) ---
@@ -297,7 +303,7 @@ void SixDof::evaluate_impl(double t, ConstVec y, const Branch& branch, FlightPoi
   fp.udot_free = vdot.x();
   apply_rail_constraint(fp.mode, vdot, wdot);                                // (2.7,1)
   // cg acceleration in F_I: d/dt(L_IF v_F) = L_IF (v̇_F + ω_frame × v_F).
-  fp.accel_I = L_FI.transpose() * (vdot + w_frame.cross(v_F));
+  if (!bare) fp.accel_I = L_FI.transpose() * (vdot + w_frame.cross(v_F));  // events and outputs only
 
   if (ydot.empty()) return;
   for (int k = 0; k < 3; ++k) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "balsim/physics/flow_angle.hpp"
 #include "balsim/physics/table.hpp"
 
 namespace balsim {
@@ -36,7 +37,7 @@ void Aerodynamics::evaluate(const AeroInput& in, AeroOutput& out) const noexcept
       case AngleRule::Zero: return 0.0;                        // statement 913
       case AngleRule::Atan2: break;
     }
-    return std::atan2(a, std::abs(b));  // |u|: continuous through ±180° (see header)
+    return flow_angle(a, std::abs(b));  // atan2(a, |b|): |u| continuous through ±180° (see header)
   };
   out.alpha = angle(w, u);                                                   // (2.4,6a)
   out.beta = angle(v, Vxz);                                                  // (2.4,6b)
