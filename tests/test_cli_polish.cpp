@@ -261,9 +261,12 @@ BOOST_AUTO_TEST_CASE(wind_from_is_the_meteorological_form_of_wind) {
     BOOST_REQUIRE_EQUAL(run("run '" + a + "' -q --output-dir '" + (d / "a").string() + "'", d / "a.log"), 0);
     BOOST_REQUIRE_EQUAL(run("run '" + b + "' -q --output-dir '" + (d / "b").string() + "'", d / "b.log"), 0);
     const auto ja = summary(d / "a"), jb = summary(d / "b");
-    // 1e-6 m: cos(π/2), sin(π) are 6e-17 and 1.2e-16, not 0: a 1e-15 m/s wind component.
+    // cos(π/2), sin(π) are 6e-17 and 1.2e-16, not 0: a 1e-15 m/s wind component. Its own effect
+    // is ~1e-13 m, but CVODE's adaptive step sequence (rtol 1e-10) follows such a perturbation
+    // by up to its integration error (≤ 2e-4 m, README; measured 1.2e-6 m here): 1e-4 m, still
+    // 4 orders below what a wrong wind direction moves (metres).
     for (const char* k : {"range_m", "cross_range_m", "apogee_m"})
-      BOOST_TEST(std::abs(ja[k].get<double>() - jb[k].get<double>()) < 1e-6, p.from << " " << k);
+      BOOST_TEST(std::abs(ja[k].get<double>() - jb[k].get<double>()) < 1e-4, p.from << " " << k);
     BOOST_TEST(std::abs(jb["cross_range_m"].get<double>()) + std::abs(jb["range_m"].get<double>()) > 1.0);
   }
   const std::string both = write(d, "c.yaml", base + "environment: {wind: [[0, 1, 0, 0]], wind_from: [[0, 1, 1]]}\n");

@@ -114,7 +114,10 @@ BOOST_AUTO_TEST_CASE(alpha_is_continuous_through_180_degrees_and_unchanged_in_fo
   BOOST_TEST(c.alpha == std::numbers::pi / 2, boost::test_tools::tolerance(1e-10));
   // Tail first, the normal force still opposes the crossflow (Z = −C_Nα α q̄S, α ≈ w/|u| > 0).
   BOOST_TEST(eval(-100.0, 0.0, 5.0).force_B.z() < 0.0);
-  BOOST_TEST(eval(-100.0, 0.0, 5.0).alpha == std::atan2(5.0, 100.0));
+  // atan2(5, 100), formed as atan(5/100): within 2.5 ulp (include/balsim/physics/flow_angle.hpp),
+  // i.e. 6e-16 relative; and exactly the forward-flight value.
+  BOOST_TEST(eval(-100.0, 0.0, 5.0).alpha == std::atan2(5.0, 100.0), boost::test_tools::tolerance(6e-16));
+  BOOST_TEST(eval(-100.0, 0.0, 5.0).alpha == eval(100.0, 0.0, 5.0).alpha);
 }
 
 BOOST_AUTO_TEST_CASE(a_tail_slide_flies_with_cvode_and_rk4) {

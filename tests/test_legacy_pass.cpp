@@ -66,7 +66,8 @@ BOOST_AUTO_TEST_CASE(alpha_is_atan_and_zero_on_the_first_pass) {
   BOOST_TEST(lg.aero.alpha == std::atan(10.0 / -100.0));    // 912: ATAN(WRL/URL)
   // balsim: the angle between the flow and the axis line, atan2(w, |u|) — continuous through
   // ±180° (docs/models/flight-limits.md); the listing's ATAN has the opposite sign for u < 0.
-  BOOST_TEST(std_fp.aero.alpha == std::atan2(10.0, 100.0));
+  // Formed as atan(10/100) (include/balsim/physics/flow_angle.hpp): within 2.5 ulp, 6e-16 relative.
+  BOOST_TEST(std_fp.aero.alpha == std::atan2(10.0, 100.0), boost::test_tools::tolerance(6e-16));
   BOOST_TEST(first.aero.alpha == 0.0);                       // 913: IPASS = 0
   BOOST_TEST(first.aero.beta == 0.0);
 }
