@@ -32,6 +32,16 @@ std::string air_data(const FlightPoint& fp) {
 }  // namespace
 
 void SixDof::require_finite(const FlightPoint& fp, ConstVec ydot) const {
+  // Every rhs call passes here, nearly always with everything finite: one sum of x·0 first
+  // (0 for a finite x, NaN for ±inf and NaN, so the sum is NaN if any term below is not finite,
+  // or if a partial sum overflows — then the checks below find nothing and return). The same
+  // throws as the checks alone, at a fraction of their cost (docs/performance.md §1d).
+  const auto sum3 = [](const Vec3& v) { return v.x() + v.y() + v.z(); };
+  double z = (sum3(fp.aero.force_B) + sum3(fp.aero.moment_B) + fp.aero.qbar + sum3(fp.thrust.force_B) +
+              sum3(fp.thrust.moment_B) + fp.gravity_mps2 * fp.mass.mass_kg + sum3(fp.force_B) +
+              sum3(fp.moment_B)) * 0.0;
+  for (double d : ydot) z += d * 0.0;
+  if (z == 0.0) return;
   const char* model = nullptr;
   if (!finite(fp.aero.force_B) || !finite(fp.aero.moment_B) || !std::isfinite(fp.aero.qbar))
     model = "aerodynamics (2.4): the aerodynamic force or moment";
