@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include <fmt/format.h>
@@ -47,19 +48,19 @@ class Driver {
       : p_(p), st_(st), n_(p.y0.size()), m_(p.state_events.size()), out_(rec, res_.events),
         grid_(p.t0, p.t_end, p.sample_dt), ws_(ws) {
     lend();  // the workspace's storage (if any), then every buffer filled as for a fresh run
-    sorted_time_events(p, tev_);
-    y_good_.assign(n_, 0.0);
-    g_lo_.assign(m_, 0.0);
-    g_hi_.assign(m_, 0.0);
-    zero_.assign(m_, 0);
-    fired_t_.assign(m_, kNaN);
-    roots_.assign(m_, 0);
-    y_ev_.assign(n_ * m_, 0.0);
-    tau_.assign(m_, 0.0);
-    crossings_.clear();
-    items_.clear();
-    pending_time_.clear();
-    zero_fire_.clear();
+    sorted_time_events(p, buf_.time_events);
+    buf_.y_good.assign(n_, 0.0);
+    buf_.g_lo.assign(m_, 0.0);
+    buf_.g_hi.assign(m_, 0.0);
+    buf_.zero.assign(m_, 0);
+    buf_.fired_t.assign(m_, kNaN);
+    buf_.roots.assign(m_, 0);
+    buf_.y_ev.assign(n_ * m_, 0.0);
+    buf_.tau.assign(m_, 0.0);
+    buf_.crossings.clear();
+    buf_.items.clear();
+    buf_.pending_time.clear();
+    buf_.zero_fire.clear();
     branch_.mode = p.mode0;
     st_.bind(p, branch_, res_.stats);
   }
@@ -75,20 +76,7 @@ class Driver {
   /// Exchanges every buffer with the workspace's (no-op without one): called at construction
   /// and destruction, so the workspace gets its (grown) storage back.
   void lend() {
-    if (!ws_) return;
-    y_good_.swap(ws_->y_good);
-    g_lo_.swap(ws_->g_lo);
-    g_hi_.swap(ws_->g_hi);
-    fired_t_.swap(ws_->fired_t);
-    y_ev_.swap(ws_->y_ev);
-    tau_.swap(ws_->tau);
-    zero_.swap(ws_->zero);
-    roots_.swap(ws_->roots);
-    crossings_.swap(ws_->crossings);
-    items_.swap(ws_->items);
-    pending_time_.swap(ws_->pending_time);
-    zero_fire_.swap(ws_->zero_fire);
-    tev_.swap(ws_->time_events);
+    if (ws_) std::swap(buf_, *ws_);
   }
 
   Next after_step(const StepResult& r, bool null_step);
@@ -100,16 +88,16 @@ class Driver {
     ++res_.stats.root_evals;
   }
   void set_zero_flags(const std::vector<double>& g) {
-    for (std::size_t i = 0; i < m_; ++i) zero_[i] = g[i] == 0.0 && !fired_near(i, t_);
+    for (std::size_t i = 0; i < m_; ++i) buf_.zero[i] = g[i] == 0.0 && !fired_near(i, t_);
   }
   bool fired_near(std::size_t i, double t) const {
-    return std::abs(t - fired_t_[i]) <= duplicate_window(t);
+    return std::abs(t - buf_.fired_t[i]) <= duplicate_window(t);
   }
   void project(Vec y) { st_.project(y); }
   void save_good() {
     t_good_ = t_;
     const ConstVec y = st_.y();
-    std::copy(y.begin(), y.end(), y_good_.begin());
+    std::copy(y.begin(), y.end(), buf_.y_good.begin());
   }
   void act(const EventHandler& h, bool terminal, const std::string& name, bool& handled, bool& term) {
     if (h) {
@@ -121,7 +109,7 @@ class Driver {
       terminal_name_ = name;
     }
   }
-  Vec event_state(std::size_t i) { return Vec(y_ev_.data() + i * n_, n_); }
+  Vec event_state(std::size_t i) { return Vec(buf_.y_ev.data() + i * n_, n_); }
   IntegrationResult finish(Status s, std::string message, ConstVec y);
   IntegrationResult run_steps(std::vector<double>& y0);
   /// Which bound of p_.budget the run has reached after its latest step ("" if none).
@@ -132,19 +120,13 @@ class Driver {
   std::size_t n_, m_;
   IntegrationResult res_;
   Emitter out_;
-  std::vector<const TimeEvent*> tev_;
+  /// The run's buffers (time events sorted; values at the step's ends; per-event state). Owned
+  /// here, or a DriverWorkspace's storage lent for the run (lend()).
+  DriverWorkspace buf_;
   std::size_t ti_ = 0;  ///< first time event not yet processed
   SampleGrid grid_;
   Branch branch_;
   double t_ = 0.0, t_good_ = 0.0, seg_end_ = 0.0;
-  std::vector<double> y_good_, g_lo_, g_hi_;
-  std::vector<char> zero_;        ///< g exactly 0 since the last (re)start
-  std::vector<double> fired_t_;   ///< time each event last fired (NaN: never)
-  std::vector<int> roots_;
-  std::vector<double> y_ev_, tau_;
-  std::vector<Crossing> crossings_;
-  std::vector<Item> items_;
-  std::vector<std::size_t> pending_time_, zero_fire_;
   bool zero_check_pending_ = false;  ///< finds_roots(): evaluate g at the restart before stepping
   bool stop_set_ = false;
   long steps_since_output_ = 0;
@@ -185,7 +167,7 @@ void Driver::locate(std::size_t i, double t_a, double h, double g_lo, double g_h
       side = +1;
     }
   }
-  tau_[i] = b;
+  buf_.tau[i] = b;
 }
 
 /// Re-initialises the stepper at (t_, y()) and re-reads the event functions there: a state jump
@@ -197,8 +179,8 @@ void Driver::restart() {
   if (st_.finds_roots()) {
     zero_check_pending_ = true;  // on the next segment's branch, just before the next step
   } else {
-    eval_g(t_, st_.y(), g_lo_);
-    set_zero_flags(g_lo_);
+    eval_g(t_, st_.y(), buf_.g_lo);
+    set_zero_flags(buf_.g_lo);
   }
 }
 
@@ -210,14 +192,14 @@ Driver::Next Driver::fire_at_step_start(const std::vector<std::size_t>& fire, bo
   const bool acting = std::any_of(fire.begin(), fire.end(),
                                   [&](std::size_t i) { return ev[i].handler || ev[i].terminal; });
   for (std::size_t i : fire) {
-    out_.event(ev[i].name, t_good_, y_good_, branch_.mode);
-    fired_t_[i] = t_good_;
+    out_.event(ev[i].name, t_good_, buf_.y_good, branch_.mode);
+    buf_.fired_t[i] = t_good_;
   }
   discarded = acting;
   if (!acting) return Next::Continue;  // recorded; the step itself stands
   t_ = t_good_;
   const Vec y = st_.y();
-  std::copy(y_good_.begin(), y_good_.end(), y.begin());
+  std::copy(buf_.y_good.begin(), buf_.y_good.end(), y.begin());
   bool handled = false, terminal = false;
   for (std::size_t i : fire) act(ev[i].handler, ev[i].terminal, ev[i].name, handled, terminal);
   if (terminal) return Next::Terminal;
@@ -237,35 +219,35 @@ Driver::Next Driver::after_step(const StepResult& r, bool null_step) {
   const ConstVec yb = st_.y();
 
   // State events in (t_a, t_b], and the zero-start rule.
-  crossings_.clear();
-  zero_fire_.clear();
+  buf_.crossings.clear();
+  buf_.zero_fire.clear();
   if (!null_step) {
-    const bool any_zero = std::any_of(zero_.begin(), zero_.end(), [](char z) { return z != 0; });
-    if (!st_.finds_roots() || any_zero) eval_g(t_b, yb, g_hi_);
+    const bool any_zero = std::any_of(buf_.zero.begin(), buf_.zero.end(), [](char z) { return z != 0; });
+    if (!st_.finds_roots() || any_zero) eval_g(t_b, yb, buf_.g_hi);
     for (std::size_t i = 0; i < m_; ++i) {
-      if (!zero_[i] || g_hi_[i] == 0.0) continue;
-      zero_[i] = 0;
-      if (strictly_beyond(sev[i].direction, g_hi_[i])) zero_fire_.push_back(i);
+      if (!buf_.zero[i] || buf_.g_hi[i] == 0.0) continue;
+      buf_.zero[i] = 0;
+      if (strictly_beyond(sev[i].direction, buf_.g_hi[i])) buf_.zero_fire.push_back(i);
     }
-    if (!zero_fire_.empty()) {
+    if (!buf_.zero_fire.empty()) {
       bool discarded = false;
-      const Next nx = fire_at_step_start(zero_fire_, discarded);
+      const Next nx = fire_at_step_start(buf_.zero_fire, discarded);
       if (discarded) return nx;
     }
     if (st_.finds_roots()) {
       if (r.root) {
-        st_.root_info(roots_);
+        st_.root_info(buf_.roots);
         for (std::size_t i = 0; i < m_; ++i)
-          if (roots_[i] != 0 && !fired_near(i, t_b)) {
-            crossings_.push_back({i, t_b});
+          if (buf_.roots[i] != 0 && !fired_near(i, t_b)) {
+            buf_.crossings.push_back({i, t_b});
             std::copy(yb.begin(), yb.end(), event_state(i).begin());
           }
       }
     } else {
       for (std::size_t i = 0; i < m_; ++i) {
-        if (!crosses(sev[i].direction, g_lo_[i], g_hi_[i])) continue;
-        locate(i, t_a, t_b - t_a, g_lo_[i], g_hi_[i]);
-        crossings_.push_back({i, t_a + tau_[i]});
+        if (!crosses(sev[i].direction, buf_.g_lo[i], buf_.g_hi[i])) continue;
+        locate(i, t_a, t_b - t_a, buf_.g_lo[i], buf_.g_hi[i]);
+        buf_.crossings.push_back({i, t_a + buf_.tau[i]});
       }
     }
   }
@@ -273,38 +255,38 @@ Driver::Next Driver::after_step(const StepResult& r, bool null_step) {
 
   // The step ends at the earliest event that acts or terminates.
   double t_cut = t_b;
-  for (const Crossing& c : crossings_)
+  for (const Crossing& c : buf_.crossings)
     if (sev[c.i].handler || sev[c.i].terminal) t_cut = std::min(t_cut, c.t);
   const bool time_events_due = !honours || reached;
   const double tol_b = same_time_tolerance(t_b, t_b);
   if (time_events_due)
-    for (std::size_t j = ti_; j < tev_.size() && tev_[j]->t <= t_b + tol_b; ++j)
-      if (tev_[j]->terminal) {
-        t_cut = std::min(t_cut, tev_[j]->t);
+    for (std::size_t j = ti_; j < buf_.time_events.size() && buf_.time_events[j]->t <= t_b + tol_b; ++j)
+      if (buf_.time_events[j]->terminal) {
+        t_cut = std::min(t_cut, buf_.time_events[j]->t);
         break;
       }
 
   // Everything in (t_a, t_cut], in time order (times within a few ulps of the step end count
   // as the step end), each with the state before any handler.
   const double tol_cut = same_time_tolerance(t_cut, t_cut);
-  items_.clear();
-  for (; !grid_.done() && grid_.next() <= t_cut + tol_cut; grid_.advance()) items_.push_back({grid_.next(), 0, 0});
-  for (const Crossing& c : crossings_)
-    if (c.t <= t_cut) items_.push_back({c.t, 1, c.i});
+  buf_.items.clear();
+  for (; !grid_.done() && grid_.next() <= t_cut + tol_cut; grid_.advance()) buf_.items.push_back({grid_.next(), 0, 0});
+  for (const Crossing& c : buf_.crossings)
+    if (c.t <= t_cut) buf_.items.push_back({c.t, 1, c.i});
   if (time_events_due)
-    for (; ti_ < tev_.size() && tev_[ti_]->t <= t_cut + tol_cut; ++ti_) items_.push_back({tev_[ti_]->t, 2, ti_});
+    for (; ti_ < buf_.time_events.size() && buf_.time_events[ti_]->t <= t_cut + tol_cut; ++ti_) buf_.items.push_back({buf_.time_events[ti_]->t, 2, ti_});
   // Stepper-located steps (CVODE, ARKODE) count every time within a few ulps of the step end as
   // the step end (a grid time 14.100000000000001 sorts before the burnout at 14.1); bracketed
   // steps (RK4) sort by the times themselves. Both keep the outputs of the per-integrator
   // loops this driver replaced byte for byte.
   const bool snap = st_.finds_roots();
   const auto key = [&](double t) { return snap && t_b - t <= tol_b ? t_b : t; };
-  std::sort(items_.begin(), items_.end(), [&](const Item& a, const Item& b) {
+  std::sort(buf_.items.begin(), buf_.items.end(), [&](const Item& a, const Item& b) {
     const double ka = key(a.t), kb = key(b.t);
     return ka != kb ? ka < kb : (a.order != b.order ? a.order < b.order : a.index < b.index);
   });
-  pending_time_.clear();
-  for (const Item& it : items_) {
+  buf_.pending_time.clear();
+  for (const Item& it : buf_.items) {
     ConstVec ys = yb;
     if (it.order == 1) ys = event_state(it.index);
     else if (snap ? t_b - it.t > tol_b : it.t < t_b - tol_b) ys = st_.dense(it.t, it.t - t_a);
@@ -313,10 +295,10 @@ Driver::Next Driver::after_step(const StepResult& r, bool null_step) {
       steps_since_output_ = 0;
     } else if (it.order == 1) {
       out_.event(sev[it.index].name, it.t, ys, branch_.mode);
-      fired_t_[it.index] = it.t;
+      buf_.fired_t[it.index] = it.t;
     } else {
-      if (!tev_[it.index]->name.empty()) out_.event(tev_[it.index]->name, it.t, ys, branch_.mode);
-      pending_time_.push_back(it.index);
+      if (!buf_.time_events[it.index]->name.empty()) out_.event(buf_.time_events[it.index]->name, it.t, ys, branch_.mode);
+      buf_.pending_time.push_back(it.index);
     }
   }
 
@@ -324,24 +306,24 @@ Driver::Next Driver::after_step(const StepResult& r, bool null_step) {
   const bool cut = t_cut < t_b;
   if (cut) {
     const Vec y = st_.y();
-    auto k = std::find_if(crossings_.begin(), crossings_.end(), [&](const Crossing& c) { return c.t == t_cut; });
-    const ConstVec ys = k != crossings_.end() ? ConstVec(event_state(k->i)) : st_.dense(t_cut, t_cut - t_a);
+    auto k = std::find_if(buf_.crossings.begin(), buf_.crossings.end(), [&](const Crossing& c) { return c.t == t_cut; });
+    const ConstVec ys = k != buf_.crossings.end() ? ConstVec(event_state(k->i)) : st_.dense(t_cut, t_cut - t_a);
     std::copy(ys.begin(), ys.end(), y.begin());
   }
   t_ = cut ? t_cut : t_b;
 
   bool handled = false, terminal = false;
-  for (std::size_t j : pending_time_) act(tev_[j]->handler, tev_[j]->terminal, tev_[j]->name, handled, terminal);
-  for (const Item& it : items_)
+  for (std::size_t j : buf_.pending_time) act(buf_.time_events[j]->handler, buf_.time_events[j]->terminal, buf_.time_events[j]->name, handled, terminal);
+  for (const Item& it : buf_.items)
     if (it.order == 1) act(sev[it.index].handler, sev[it.index].terminal, sev[it.index].name, handled, terminal);
   if (terminal) return Next::Terminal;
-  const bool discontinuity = !pending_time_.empty() && st_.restarts_at_discontinuities();
+  const bool discontinuity = !buf_.pending_time.empty() && st_.restarts_at_discontinuities();
   if (handled || discontinuity) project(st_.y());
   save_good();
   if ((handled || cut || discontinuity) && t_ < p_.t_end) {
     restart();
   } else if (!st_.finds_roots() && !null_step) {
-    std::swap(g_lo_, g_hi_);
+    std::swap(buf_.g_lo, buf_.g_hi);
   }
   if (reached && !cut) return t_ >= p_.t_end ? Next::Done : Next::SegmentEnd;
   return Next::Continue;
@@ -379,19 +361,19 @@ IntegrationResult Driver::run_steps(std::vector<double>& y0) {
   if (st_.finds_roots()) {
     zero_check_pending_ = true;
   } else {
-    eval_g(t_, st_.y(), g_lo_);
-    set_zero_flags(g_lo_);
+    eval_g(t_, st_.y(), buf_.g_lo);
+    set_zero_flags(buf_.g_lo);
   }
   double seg_start = t_;
   for (;;) {
-    seg_end_ = st_.honours_stop_times() && ti_ < tev_.size() ? tev_[ti_]->t : p_.t_end;
+    seg_end_ = st_.honours_stop_times() && ti_ < buf_.time_events.size() ? buf_.time_events[ti_]->t : p_.t_end;
     branch_.t = 0.5 * (seg_start + seg_end_);
     stop_set_ = false;
     steps_since_output_ = 0;
     for (;;) {
       if (zero_check_pending_) {  // g at the (re)start, on the branch of the coming step
-        eval_g(t_, st_.y(), g_lo_);
-        set_zero_flags(g_lo_);
+        eval_g(t_, st_.y(), buf_.g_lo);
+        set_zero_flags(buf_.g_lo);
         zero_check_pending_ = false;
       }
       StepResult r;
@@ -410,7 +392,7 @@ IntegrationResult Driver::run_steps(std::vector<double>& y0) {
           t_ = r.t;
           if (r.use_last_good) {
             const Vec y = st_.y();
-            std::copy(y_good_.begin(), y_good_.end(), y.begin());
+            std::copy(buf_.y_good.begin(), buf_.y_good.end(), y.begin());
           }
           return finish(Status::SolverFailure, r.message, st_.y());
         }
@@ -437,15 +419,15 @@ IntegrationResult Driver::run() {
   project(y0);
   out_.record(RecordKind::Initial, t_, y0, branch_.mode);
   const std::size_t first = ti_;
-  while (ti_ < tev_.size() && tev_[ti_]->t <= t_ + same_time_tolerance(t_, tev_[ti_]->t)) ++ti_;
+  while (ti_ < buf_.time_events.size() && buf_.time_events[ti_]->t <= t_ + same_time_tolerance(t_, buf_.time_events[ti_]->t)) ++ti_;
   bool terminal = false;
   for (std::size_t j = first; j < ti_; ++j)
-    if (!tev_[j]->name.empty()) out_.event(tev_[j]->name, t_, y0, branch_.mode);
+    if (!buf_.time_events[j]->name.empty()) out_.event(buf_.time_events[j]->name, t_, y0, branch_.mode);
   for (std::size_t j = first; j < ti_; ++j) {
-    if (tev_[j]->handler) tev_[j]->handler(t_, y0, branch_.mode);
-    if (tev_[j]->terminal && !terminal) {
+    if (buf_.time_events[j]->handler) buf_.time_events[j]->handler(t_, y0, branch_.mode);
+    if (buf_.time_events[j]->terminal && !terminal) {
       terminal = true;
-      terminal_name_ = tev_[j]->name;
+      terminal_name_ = buf_.time_events[j]->name;
     }
   }
   if (terminal) return finish(Status::TerminalEvent, terminal_name_, y0);
@@ -462,7 +444,7 @@ IntegrationResult Driver::run() {
     // computed so far (status model_range).
     const double t_step = t_good_;
     t_ = t_good_;
-    std::vector<double> y = y_good_;
+    std::vector<double> y = buf_.y_good;
     if (out_.last_t() > t_good_) {
       t_ = out_.last_t();
       y = out_.last_y();

@@ -48,8 +48,10 @@ struct DriverWorkspace {
     std::size_t i;
     double t;
   };
-  std::vector<double> y_good, g_lo, g_hi, fired_t, y_ev, tau;
-  std::vector<char> zero;
+  std::vector<double> y_good, g_lo, g_hi;
+  std::vector<double> fired_t;  ///< time each event last fired (NaN: never)
+  std::vector<double> y_ev, tau;
+  std::vector<char> zero;       ///< g exactly 0 since the last (re)start
   std::vector<int> roots;
   std::vector<Crossing> crossings;
   std::vector<Item> items;
