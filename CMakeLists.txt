@@ -71,11 +71,19 @@ endforeach()
 set_source_files_properties(${CMAKE_SOURCE_DIR}/src/api/vehicle_spec.cpp PROPERTIES
                             COMPILE_DEFINITIONS BALSIM_LIBRARY_VERSION="${PROJECT_VERSION}")
 
-# Optional MPI for `balsim montecarlo` (src/cli/mpi_world.cpp); Debian: libopenmpi-dev.
+# Optional MPI for `balsim montecarlo` (src/cli/mpi_world.cpp); Debian: libopenmpi-dev. The MPI
+# calls are a plugin, BUILD/balsim-mpi.so (installed in LIBDIR/balsim), that the CLI dlopens only
+# when started by mpirun: the executable does not link Open MPI, so that no other command pays
+# for loading it (docs/performance.md §9).
 find_package(MPI COMPONENTS CXX QUIET)
 if(MPI_CXX_FOUND)
-  target_link_libraries(balsim PRIVATE MPI::MPI_CXX)
-  target_compile_definitions(balsim PRIVATE BALSIM_HAVE_MPI)
+  add_library(balsim_mpi MODULE ${CMAKE_SOURCE_DIR}/src/cli/mpi/mpi_plugin.cpp)
+  target_link_libraries(balsim_mpi PRIVATE MPI::MPI_CXX)
+  set_target_properties(balsim_mpi PROPERTIES PREFIX "" OUTPUT_NAME balsim-mpi
+                        LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR} CXX_VISIBILITY_PRESET hidden)
+  add_dependencies(balsim balsim_mpi)
+  target_link_libraries(balsim PRIVATE ${CMAKE_DL_LIBS})
+  target_compile_definitions(balsim PRIVATE BALSIM_HAVE_MPI BALSIM_INSTALL_LIBDIR="${CMAKE_INSTALL_LIBDIR}")
   set(BALSIM_HAVE_MPI ON)
 endif()
 

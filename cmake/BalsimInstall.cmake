@@ -2,6 +2,7 @@
 #
 #   cmake --install build --prefix P      installs
 #     P/bin/balsim                                   the CLI (finds P/share/balsim relative to itself)
+#     P/lib/<multiarch>/balsim/balsim-mpi.so         its MPI plugin (with MPI), loaded under mpirun
 #     P/lib/<multiarch>/libbalsim.a, P/include/balsim/   the library balsim::balsim and its headers
 #     P/lib/<multiarch>/cmake/balsim/                the package config: find_package(balsim CONFIG)
 #     P/share/balsim/scripts/, P/share/balsim/vehicles/   plotting scripts, shipped vehicles
@@ -13,6 +14,9 @@ include(CMakePackageConfigHelpers)
 set(BALSIM_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/balsim)
 
 install(TARGETS balsim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
+if(TARGET balsim_mpi)  # the MPI plugin of `mpirun balsim montecarlo` (src/cli/mpi_world.cpp looks here)
+  install(TARGETS balsim_mpi LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/balsim COMPONENT runtime)
+endif()
 install(TARGETS balsim_core EXPORT balsimTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT dev)
 # Public headers only: the CLI's header (balsim/cli) is not part of the library.

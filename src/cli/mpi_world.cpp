@@ -2,16 +2,51 @@
 #include "mpi_world.hpp"
 
 #include <cstdlib>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <system_error>
 
 #ifdef BALSIM_HAVE_MPI
-#include <mpi.h>
+#include <dlfcn.h>
 #endif
+
+#include "mpi_plugin.hpp"
 
 namespace balsim::cli {
 
 namespace {
 [[maybe_unused]] constexpr int kLine = 1, kDone = 2;
+
+#ifdef BALSIM_HAVE_MPI
+/// The plugin next to the executable (the build tree: BUILD/balsim, BUILD/balsim-mpi.so), else
+/// in PREFIX/<libdir>/balsim (installed: PREFIX/bin/balsim). RTLD_GLOBAL: Open MPI's own
+/// components, which it dlopens in MPI_Init, resolve symbols of libmpi and libopen-pal.
+const BalsimMpiApi* load_plugin() {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path dir = fs::read_symlink("/proc/self/exe", ec).parent_path();
+  const fs::path candidates[] = {dir / kBalsimMpiPlugin,
+                                 dir.parent_path() / BALSIM_INSTALL_LIBDIR / "balsim" / kBalsimMpiPlugin};
+  std::string tried;
+  for (const fs::path& p : candidates) {
+    if (!fs::exists(p, ec)) {
+      tried += (tried.empty() ? "" : ", ") + p.string();
+      continue;
+    }
+    void* h = dlopen(p.c_str(), RTLD_NOW | RTLD_GLOBAL);
+    if (h == nullptr) throw std::runtime_error("cannot load the MPI plugin " + p.string() + ": " + dlerror());
+    auto entry = reinterpret_cast<const BalsimMpiApi* (*)()>(dlsym(h, "balsim_mpi_api"));
+    const BalsimMpiApi* api = entry != nullptr ? entry() : nullptr;
+    if (api == nullptr || api->abi != kBalsimMpiAbi)
+      throw std::runtime_error("the MPI plugin " + p.string() + " is not the one this balsim was built with");
+    return api;
+  }
+  throw std::runtime_error("started by mpirun, but the MPI plugin " + std::string(kBalsimMpiPlugin) +
+                           " is not installed (looked for " + tried + ")");
 }
+#endif
+}  // namespace
 
 MpiWorld& MpiWorld::get() {
   static MpiWorld w;
@@ -21,60 +56,41 @@ MpiWorld& MpiWorld::get() {
 MpiWorld::MpiWorld() {
 #ifdef BALSIM_HAVE_MPI
   if (!std::getenv("OMPI_COMM_WORLD_SIZE") && !std::getenv("PMI_SIZE")) return;
-  int provided = 0;
-  MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
-  active_ = true;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
-  MPI_Comm_size(MPI_COMM_WORLD, &size_);
+  const BalsimMpiApi* api = load_plugin();
+  api->init(&rank_, &size_);
+  api_ = api;
 #endif
 }
 
 MpiWorld::~MpiWorld() {
-#ifdef BALSIM_HAVE_MPI
-  if (active_) MPI_Finalize();
-#endif
+  if (api_ != nullptr) api_->finalize();
 }
 
-void MpiWorld::broadcast([[maybe_unused]] std::vector<std::uint64_t>& v) {
-#ifdef BALSIM_HAVE_MPI
+void MpiWorld::broadcast(std::vector<std::uint64_t>& v) {
   if (size_ == 1) return;
   unsigned long long n = v.size();
-  MPI_Bcast(&n, 1, MPI_UNSIGNED_LONG_LONG, 0, MPI_COMM_WORLD);
+  api_->broadcast_count(&n);
   v.resize(n);
-  if (n > 0) MPI_Bcast(v.data(), static_cast<int>(n), MPI_UINT64_T, 0, MPI_COMM_WORLD);
-#endif
+  if (n > 0) api_->broadcast_u64(v.data(), static_cast<int>(n));
 }
 
-void MpiWorld::send_line([[maybe_unused]] const std::string& line) {
-#ifdef BALSIM_HAVE_MPI
-  MPI_Send(line.data(), static_cast<int>(line.size()), MPI_CHAR, 0, kLine, MPI_COMM_WORLD);
-#endif
+void MpiWorld::send_line(const std::string& line) {
+  if (api_ != nullptr) api_->send(line.data(), static_cast<int>(line.size()), kLine);
 }
 
 void MpiWorld::send_done() {
-#ifdef BALSIM_HAVE_MPI
-  MPI_Send(nullptr, 0, MPI_CHAR, 0, kDone, MPI_COMM_WORLD);
-#endif
+  if (api_ != nullptr) api_->send(nullptr, 0, kDone);
 }
 
-bool MpiWorld::receive_one([[maybe_unused]] const std::function<void(const std::string&)>& sink,
-                           [[maybe_unused]] bool block) {
-#ifdef BALSIM_HAVE_MPI
-  MPI_Status st;
-  int flag = 1;
-  if (block) MPI_Probe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &st);
-  else MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &st);
-  if (!flag) return false;
-  int count = 0;
-  MPI_Get_count(&st, MPI_CHAR, &count);
+bool MpiWorld::receive_one(const std::function<void(const std::string&)>& sink, bool block) {
+  if (api_ == nullptr) return false;
+  int source = 0, tag = 0, count = 0;
+  if (!api_->probe(block ? 1 : 0, &source, &tag, &count)) return false;
   std::string buf(static_cast<std::size_t>(count), '\0');
-  MPI_Recv(buf.data(), count, MPI_CHAR, st.MPI_SOURCE, st.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-  if (st.MPI_TAG == kDone) ++done_;
+  api_->receive(buf.data(), count, source, tag);
+  if (tag == kDone) ++done_;
   else sink(buf);
   return true;
-#else
-  return false;
-#endif
 }
 
 void MpiWorld::receive_lines(const std::function<void(const std::string&)>& sink) {

@@ -1,6 +1,8 @@
 // balsim — internal to the CLI: the MPI transport of `balsim montecarlo` (built when CMake
 // finds MPI: BALSIM_HAVE_MPI). Initialised only when the process was started by mpirun
-// (OMPI_COMM_WORLD_SIZE / PMI_SIZE set); otherwise, and without MPI, one rank of one.
+// (OMPI_COMM_WORLD_SIZE / PMI_SIZE set); otherwise, and without MPI, one rank of one. The MPI
+// calls are in a plugin (balsim-mpi.so, src/cli/mpi_plugin.hpp) loaded only then, so that no
+// other command loads Open MPI.
 // Only the calling (main) thread uses MPI (MPI_THREAD_FUNNELED): rank 0 receives finished
 // sample lines between its own results; the other ranks send theirs.
 #pragma once
@@ -9,6 +11,8 @@
 #include <functional>
 #include <string>
 #include <vector>
+
+struct BalsimMpiApi;
 
 namespace balsim::cli {
 
@@ -31,7 +35,7 @@ class MpiWorld {
   MpiWorld();
   bool receive_one(const std::function<void(const std::string&)>& sink, bool block);
   int rank_ = 0, size_ = 1, done_ = 0;
-  bool active_ = false;
+  const BalsimMpiApi* api_ = nullptr;  ///< the plugin's calls, when MPI is initialised
 };
 
 }  // namespace balsim::cli
