@@ -36,13 +36,16 @@ struct PassState {
 
   /// `*this = c` without the flight point but its height, the one member of a previous step's
   /// flight point the loop reads (height_g); a trial step from it evaluates its own (pass()).
-  void keep(const PassState& c) {
+  /// Without `trial` only what the apogee event and height_g read: time, y, mode, height (the
+  /// rest, ~0.7 kB with the block, is read only by locate_end's trial steps).
+  void keep(const PassState& c, bool trial) {
     time = c.time;
     y.assign(c.y.begin(), c.y.end());
-    ydot.assign(c.ydot.begin(), c.ydot.end());
-    blk = c.blk;
     fp.height_m = c.fp.height_m;
     mode = c.mode;
+    if (!trial) return;
+    ydot.assign(c.ydot.begin(), c.ydot.end());
+    blk = c.blk;
     first = c.first;
     on_rail = c.on_rail;
     on = c.on;
@@ -55,6 +58,34 @@ struct Pending {
   int mode;
   std::string name;
 };
+
+// RUNK1's stages on distinct arrays (restrict: no aliasing, so the compiler may pair the
+// element operations in vector registers — each element's arithmetic is the same).
+/// KUTTA = 1, 2: K = XD·DT, X = SX + 0.5·K.
+void rk_half(std::size_t n, const double* __restrict yd, double h, const double* __restrict sx,
+             double* __restrict k, double* __restrict y) {
+  for (std::size_t i = 0; i < n; ++i) {
+    k[i] = yd[i] * h;
+    y[i] = sx[i] + 0.5 * k[i];
+  }
+}
+/// KUTTA = 3: C3 = XD·DT, X = SX + C3.
+void rk_full(std::size_t n, const double* __restrict yd, double h, const double* __restrict sx,
+             double* __restrict k, double* __restrict y) {
+  for (std::size_t i = 0; i < n; ++i) {
+    k[i] = yd[i] * h;
+    y[i] = sx[i] + k[i];
+  }
+}
+/// KUTTA = 4: C4 = XD·DT, X = SX + (C1 + C4 + 2·(C2 + C3))/6.
+void rk_last(std::size_t n, const double* __restrict yd, double h, const double* __restrict sx,
+             const double* __restrict c1, const double* __restrict c2, const double* __restrict c3,
+             double* __restrict c4, double* __restrict y) {
+  for (std::size_t i = 0; i < n; ++i) {
+    c4[i] = yd[i] * h;
+    y[i] = sx[i] + (c1[i] + c4[i] + 2. * (c2[i] + c3[i])) / 6.;
+  }
+}
 
 void check_step(double v, const char* key) {
   if (!(v > 0.0) || !std::isfinite(v)) throw InputError(key, "must be a finite time > 0 s");
@@ -120,10 +151,11 @@ void LegacyLoop::pass(PassState& c, bool block_pass, double tb, bool events) {
   if (wrap_phi_) c.y[S_.att] = std::fmod(c.y[S_.att], 6.28318531);
   if (block_pass) {  // GOTO (390,300,390,300), KUTTA → 300 on the passes after KUTTA = 2, 4
     legacy_block(sys_, c.time, c.y, tb, c.blk);  // keeps c.blk's mass properties when their inputs repeat
-    for (std::size_t i = 0; i < S_.n_stages; ++i)
+    for (std::size_t i = 0; i < S_.n_stages; ++i) {  // c.on = c.blk.on (beyond n_stages both stay false)
       if (events && c.blk.on[i] != c.on[i])
         pending_.push_back({c.time, c.y, c.mode, (c.blk.on[i] ? "ignition:" : "burnout:") + v_.stages[i].name});
-    c.on = c.blk.on;
+      c.on[i] = c.blk.on[i];  // per element: a wide load of the block's just-stored flags stalls
+    }
   }
   const Vec3 r(c.y[S_.r_I], c.y[S_.r_I + 1], c.y[S_.r_I + 2]);
   // IF(S−SGUID) 202,202,230 (seed 1834): also true at s = 0 with SGUID = 0.
@@ -154,32 +186,22 @@ void LegacyLoop::step(PassState& c, double h, double t_full, double tb, bool eve
   const double t0 = c.time;
   const double t_mid = t0 + h * 0.5;  // TIME = TIME + DELT*0.5
   if (std::isnan(t_full)) t_full = t_mid + h * 0.5;
-  sx_ = c.y;
-  for (std::size_t i = 0; i < n; ++i) {  // KUTTA = 1: SX = X, C1 = XD·DT, X = SX + 0.5·C1
-    c1_[i] = c.ydot[i] * h;
-    c.y[i] = sx_[i] + 0.5 * c1_[i];
-  }
+  std::copy(c.y.begin(), c.y.end(), sx_.begin());    // KUTTA = 1: SX = X, C1 = XD·DT, X = SX + 0.5·C1
+  rk_half(n, c.ydot.data(), h, sx_.data(), c1_.data(), c.y.data());
   c.time = classic_ ? t_mid : t0;
   pass(c, classic_, tb, events);  // k2 — listing: at t_n with the block of t_n
   c.time = t_mid;                 // label 2 (KUTTA = 2)
-  for (std::size_t i = 0; i < n; ++i) {
-    c2_[i] = c.ydot[i] * h;
-    c.y[i] = sx_[i] + 0.5 * c2_[i];
-  }
+  rk_half(n, c.ydot.data(), h, sx_.data(), c2_.data(), c.y.data());
   pass(c, true, tb, events);      // k3 — block at t_n + h/2, propellant of y_n + k2/2
   c.time = classic_ ? t_full : t_mid;
-  for (std::size_t i = 0; i < n; ++i) {
-    c3_[i] = c.ydot[i] * h;
-    c.y[i] = sx_[i] + c3_[i];
-  }
+  rk_full(n, c.ydot.data(), h, sx_.data(), c3_.data(), c.y.data());
   pass(c, classic_, tb, events);  // k4 — listing: at t_n + h/2 with the block of k3
   c.time = t_full;                // label 2 (KUTTA = 4)
-  for (std::size_t i = 0; i < n; ++i) {
-    c4_[i] = c.ydot[i] * h;
-    c.y[i] = sx_[i] + (c1_[i] + c4_[i] + 2. * (c2_[i] + c3_[i])) / 6.;
-  }
-  // The listing integrates Euler angles; a quaternion state is normalised as the RK4 driver does.
-  res_.stats.max_projection = std::max(res_.stats.max_projection, detail::project_measured(sys_, c.y, scratch_));
+  rk_last(n, c.ydot.data(), h, sx_.data(), c1_.data(), c2_.data(), c3_.data(), c4_.data(), c.y.data());
+  // The listing integrates Euler angles; a quaternion state is normalised as the RK4 driver does
+  // (SixDof::project leaves Euler angles alone: their projection is 0, nothing to measure).
+  if (S_.attitude == AttitudeRep::Quaternion)
+    res_.stats.max_projection = std::max(res_.stats.max_projection, detail::project_measured(sys_, c.y, scratch_));
   pass(c, true, tb, events);      // next k1 — block at t_n + h
   ++res_.stats.steps;
 }
@@ -304,7 +326,7 @@ IntegrationResult LegacyLoop::run(LegacyTotals* totals) {
         tb = 0.5 * (c.time + t_full);
         pass(c, true, tb, true);
       }
-      prev_.keep(c);
+      prev_.keep(c, interpolated_);
       step(c, h, t_full, tb, true);
     }
     res_.status = ended_by_altitude_ ? Status::TerminalEvent : Status::Ok;

@@ -2,8 +2,9 @@
 #include "balsim/legacy/legacy_pass.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
-#include <cstring>
+#include <cstdint>
 #include <stdexcept>
 
 namespace balsim {
@@ -12,7 +13,9 @@ namespace {
 
 /// Bitwise equality of the first n entries (+0 and −0 differ; a NaN equals itself).
 bool same_bits(const std::array<double, kMaxStages>& a, const std::array<double, kMaxStages>& b, std::size_t n) {
-  return std::memcmp(a.data(), b.data(), n * sizeof(double)) == 0;
+  for (std::size_t i = 0; i < n; ++i)  // memcmp's test, inline (a library call per array cost more than the test)
+    if (std::bit_cast<std::uint64_t>(a[i]) != std::bit_cast<std::uint64_t>(b[i])) return false;
+  return true;
 }
 
 }  // namespace
@@ -36,7 +39,7 @@ void legacy_block(const SixDof& sys, double t, ConstVec y, double t_branch, Froz
   const bool negative = v.listing.negative_propellant;
   std::array<double, kMaxStages> mp{}, flow{};
   for (std::size_t i = 0; i < ns; ++i) mp[i] = negative ? y[S.m_prop + i] : std::max(0.0, y[S.m_prop + i]);
-  for (std::size_t i = 0; i < ns; ++i) flow[i] = prop.stage_at(i, tb, t).flow_kgps;
+  prop.flows(tb, t, std::span<double>(flow.data(), ns));  // stage_at(i, tb, t).flow_kgps of every stage, one call
   std::array<double, kMaxStages> fsmot{};  // listing switch multi_motor_simplifications
   const std::size_t nf = v.listing.multi_motor_simplifications ? ns : 0;
   if (nf != 0) prop.listing_fsmot(t, std::span<double>(fsmot.data(), nf));
