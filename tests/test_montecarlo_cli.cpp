@@ -1,6 +1,7 @@
 // `balsim montecarlo` and `balsim envelope` as a user runs them: byte-identical samples.csv and
 // stats.json for 1 and 2 threads and (when built with MPI) 2 MPI ranks; kill -9 in the middle
-// and --resume giving the same files; bad input → exit 2 with nothing written; the envelope.
+// and --resume giving the same files; bad input → exit 2 with nothing written; the envelope;
+// MPI as a plugin (the executable does not link it; without the plugin, mpirun fails clearly).
 #define BOOST_TEST_MODULE montecarlo_cli
 #include <boost/test/unit_test.hpp>
 
@@ -81,6 +82,32 @@ BOOST_AUTO_TEST_CASE(threads_ranks_and_resume_give_identical_files) {
 #endif
   fs::remove_all(d);
 }
+
+#ifdef BALSIM_HAVE_MPI
+BOOST_AUTO_TEST_CASE(mpi_is_a_plugin_loaded_only_under_mpirun) {
+  // The executable does not link Open MPI (CMakeLists.txt: balsim-mpi.so), so that a plain
+  // `balsim run` does not load it; the mpirun test above shows the plugin is found and works.
+  const fs::path d = fresh_dir("mc", "plugin");
+  BOOST_TEST_REQUIRE(std::system(("readelf -d '" + std::string(BALSIM_BINARY) + "' > '" + (d / "dyn").string() +
+                                  "'").c_str()) == 0);
+  const std::string dyn = slurp(d / "dyn");
+  BOOST_TEST(dyn.find("(NEEDED)") != std::string::npos);  // the listing is real: libc at least
+  BOOST_TEST(dyn.find("libmpi") == std::string::npos);
+  BOOST_TEST(dyn.find("libopen-") == std::string::npos);
+  // A copy of the executable without its plugin, started as mpirun starts a rank: a clear
+  // error naming the plugin (status 1), not each rank flying the whole study on its own.
+  fs::copy_file(BALSIM_BINARY, d / "balsim");
+  fs::permissions(d / "balsim", fs::perms::owner_exec, fs::perm_options::add);
+  const std::string cmd = "OMPI_COMM_WORLD_SIZE=2 '" + (d / "balsim").string() + "' " + kStudy +
+                          " --output-dir '" + (d / "o").string() + "' > '" + (d / "log").string() + "' 2>&1";
+  const int st = std::system(cmd.c_str());
+  BOOST_TEST(WIFEXITED(st));
+  BOOST_TEST(WEXITSTATUS(st) == 1);
+  BOOST_TEST(slurp(d / "log").find("MPI plugin balsim-mpi.so is not installed") != std::string::npos);
+  BOOST_TEST(!fs::exists(d / "o" / "samples.csv"));
+  fs::remove_all(d);
+}
+#endif
 
 BOOST_AUTO_TEST_CASE(bad_dispersion_input_exits_2_and_writes_nothing) {
   const fs::path d = fresh_dir("mc", "bad");
