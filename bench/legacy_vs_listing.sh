@@ -10,7 +10,8 @@
 # other runs are the machine's noise; CPU time, not wall time, so that other load counts less). The pass count is balsim's rhs_evals (summary.json): the
 # listing makes the same passes, which the parity test shows (same TIME sequence, ≤ 1e-9).
 # balsim is timed with --physics listing1983 and, separately, with balsim's own physics.
-# Environment: BALSIM (default build/balsim), LISTING_EXE (default build/balsim1983).
+# Environment: BALSIM (default build/balsim), LISTING_EXE (default build/balsim1983); BALSIM_OLD,
+# if set, is a second balsim timed in the same run (before/after figures from one run).
 set -euo pipefail
 ROOT="$(cd "$(dirname "$0")/.." && pwd)"
 DECK="${1:-$ROOT/tests/fixtures/single_stage.dat}"
@@ -41,6 +42,10 @@ PY
 t_lis=$(cpu sh -c "'$EXE' < '$W/deck.dat'")
 t_l83=$(cpu "$BALSIM" run "$W/deck.dat" --integrator legacy --physics listing1983 --output-dir "$W/b" -q)
 t_bal=$(cpu "$BALSIM" run "$W/deck.dat" --integrator legacy --output-dir "$W/c" -q)
+if [ -n "${BALSIM_OLD:-}" ]; then
+  t_old83=$(cpu "$BALSIM_OLD" run "$W/deck.dat" --integrator legacy --physics listing1983 --output-dir "$W/d" -q)
+  t_old=$(cpu "$BALSIM_OLD" run "$W/deck.dat" --integrator legacy --output-dir "$W/e" -q)
+fi
 passes=$(python3 -c "import json; print(json.load(open('$W/b/summary.json'))['solver_statistics']['rhs_evals'])")
 steps=$(python3 -c "import json; print(json.load(open('$W/b/summary.json'))['solver_statistics']['steps'])")
 passes_bal=$(python3 -c "import json; print(json.load(open('$W/c/summary.json'))['solver_statistics']['rhs_evals'])")
@@ -51,4 +56,12 @@ printf "%-44s %8s s  %8s us/pass\n" "balsim --integrator legacy --physics listin
   "$(awk -v t="$t_l83" -v n="$passes" 'BEGIN { printf "%.3f", 1e6 * t / n }')"
 printf "%-44s %8s s  %8s us/pass\n" "balsim --integrator legacy (balsim physics)" "$t_bal" \
   "$(awk -v t="$t_bal" -v n="$passes_bal" 'BEGIN { printf "%.3f", 1e6 * t / n }')"
+if [ -n "${BALSIM_OLD:-}" ]; then
+  printf "%-44s %8s s  %8s us/pass\n" "BALSIM_OLD --physics listing1983" "$t_old83" \
+    "$(awk -v t="$t_old83" -v n="$passes" 'BEGIN { printf "%.3f", 1e6 * t / n }')"
+  printf "%-44s %8s s  %8s us/pass\n" "BALSIM_OLD (balsim physics)" "$t_old" \
+    "$(awk -v t="$t_old" -v n="$passes_bal" 'BEGIN { printf "%.3f", 1e6 * t / n }')"
+  echo "ratio BALSIM_OLD listing1983 / compiled listing: $(awk -v a="$t_old83" -v b="$t_lis" 'BEGIN { printf "%.2f", a / b }')"
+fi
 echo "ratio balsim listing1983 / compiled listing: $(awk -v a="$t_l83" -v b="$t_lis" 'BEGIN { printf "%.2f", a / b }')"
+echo "ratio balsim (balsim physics) / compiled listing: $(awk -v a="$t_bal" -v b="$t_lis" 'BEGIN { printf "%.2f", a / b }')"

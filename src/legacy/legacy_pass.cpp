@@ -39,7 +39,12 @@ void legacy_block(const SixDof& sys, double t, ConstVec y, double t_branch, Froz
   const bool negative = v.listing.negative_propellant;
   std::array<double, kMaxStages> mp{}, flow{};
   for (std::size_t i = 0; i < ns; ++i) mp[i] = negative ? y[S.m_prop + i] : std::max(0.0, y[S.m_prop + i]);
-  prop.flows(tb, t, std::span<double>(flow.data(), ns));  // stage_at(i, tb, t).flow_kgps of every stage, one call
+  bool burning = false;  // any stage's table read on this branch (Propulsion::stage_at().burning)
+  for (std::size_t i = 0; i < ns; ++i) {
+    const StageState st = prop.stage_at(i, tb, t);
+    flow[i] = st.flow_kgps;
+    burning = burning || st.burning;
+  }
   std::array<double, kMaxStages> fsmot{};  // listing switch multi_motor_simplifications
   const std::size_t nf = v.listing.multi_motor_simplifications ? ns : 0;
   if (nf != 0) prop.listing_fsmot(t, std::span<double>(fsmot.data(), nf));
@@ -55,8 +60,10 @@ void legacy_block(const SixDof& sys, double t, ConstVec y, double t_branch, Froz
                               std::span<const double>(fsmot.data(), nf));
     b.weighed = true;
   }
+  // With no stage burning (the same table_thrust test as stage_at's), Propulsion::evaluate gives
+  // ThrustOutput{} and leaves every flow at +0 — the values already here: the coast skips it.
   b.thrust = ThrustOutput{};
-  prop.evaluate(tb, t, b.mass.cg_R, b.thrust, std::span<double>(b.flow_kgps.data(), ns));
+  if (burning) prop.evaluate(tb, t, b.mass.cg_R, b.thrust, std::span<double>(b.flow_kgps.data(), ns));
   b.on = {};
   b.motor_on = false;
   b.plume_drag = 1.0;
