@@ -3,8 +3,10 @@
 #define BOOST_TEST_MODULE legacy_pass
 #include <boost/test/unit_test.hpp>
 
+#include <array>
 #include <cmath>
 #include <cstring>
+#include <span>
 #include <vector>
 
 #include "balsim/legacy/legacy_pass.hpp"
@@ -162,6 +164,36 @@ BOOST_AUTO_TEST_CASE(block_into_the_previous_equals_a_fresh_block) {
     kept += repeat;
   }
   BOOST_TEST(kept >= 4);  // the sequence exercises the reuse (the coast and the repeated points)
+}
+
+// The block leaves Propulsion::evaluate out when no stage's table reads "burning" (the same
+// table_thrust test as stage_at's): its thrust and flows must still be what evaluate gives,
+// bit for bit — before ignition, at ignition, burning, at burnout (exact and one ulp after) and
+// coasting; with the listing's inclusive burnout too, whose boundary is the other test.
+BOOST_AUTO_TEST_CASE(block_thrust_and_flows_are_propulsions) {
+  for (const bool inclusive : {false, true}) {
+    Vehicle v = aero_body();
+    v.listing.burnout_inclusive = inclusive;
+    const SixDof sys(v);
+    const std::size_t ns = sys.layout().n_stages;
+    const std::vector<double> y = state(sys, 50.0, 1.0);
+    for (const double t : {0.0, 0.1, 0.2, 0.7, 1.2, std::nextafter(1.2, 2.0), 3.0}) {
+      const FrozenBlock b = legacy_block(sys, t, y);
+      ThrustOutput out;
+      std::array<double, kMaxStages> flow{};
+      sys.propulsion().evaluate(t, t, b.mass.cg_R, out, std::span<double>(flow.data(), ns));
+      BOOST_TEST(same_bits(b.thrust.thrust_N, out.thrust_N), "t = " << t << ", inclusive " << inclusive);
+      for (int k = 0; k < 3; ++k) {
+        BOOST_TEST(same_bits(b.thrust.force_B[k], out.force_B[k]), "t = " << t << ", inclusive " << inclusive);
+        BOOST_TEST(same_bits(b.thrust.moment_B[k], out.moment_B[k]), "t = " << t << ", inclusive " << inclusive);
+      }
+      BOOST_TEST(b.thrust.any_burning == out.any_burning);
+      for (std::size_t i = 0; i < ns; ++i) BOOST_TEST(same_bits(b.flow_kgps[i], flow[i]), "t = " << t << ", stage " << i);
+    }
+    // The sequence covers both branches: thrust at 0.7 s, none at 3 s.
+    BOOST_TEST(legacy_block(sys, 0.7, y).thrust.thrust_N > 0.0);
+    BOOST_TEST(legacy_block(sys, 3.0, y).thrust.thrust_N == 0.0);
+  }
 }
 
 // The loop's passes skip the output-only quantities (LegacyPass::outputs = false); the
