@@ -29,13 +29,53 @@ struct Tight {
   static constexpr double rk4_dt = 0.01;
 };
 using Steppers = testing::Steppers<Tight>;
-/// Every stepper but ERK, for the bouncing ball: ERK integrates its parabolic arcs exactly (zero
-/// error estimate), so after the first bounce its step grows across the whole next arc, whose g
-/// starts just past the located root (−4e-13: the driver restarts on the crossed side) and ends
-/// below 0 again — a double sign change inside one step, which no step-end root test sees: the
-/// ball falls through the ground (measured: 1 bounce of 4 at rtol 1e-6 … 1e-12). A known limit
-/// of step-end root detection on exactly integrated arcs; flights have no such event.
-using SteppersButErk = boost::mpl::list<testing::CvodeAdams<Tight>, testing::CvodeBdf<Tight>, testing::Rk4Aligned<Tight>>;
+/// The bouncing ball at three accuracies: rtol = atol 1e-6 / 1e-9 / 1e-12, RK4 at 1 s / 0.1 s /
+/// 0.01 s. Its arcs are quadratics, which ERK and RK4 integrate exactly at any tolerance or step,
+/// so their steps grow across whole arcs (ERK after the first bounce; RK4 at 1 s from the second:
+/// the 0.71-s and 0.36-s arcs lie inside one step) — the case of the driver's re-arming rule.
+struct Loose {
+  static constexpr double tol = 1e-6;
+  static constexpr double rk4_dt = 1.0;
+};
+struct Mid {
+  static constexpr double tol = 1e-9;
+  static constexpr double rk4_dt = 0.1;
+};
+using BallSteppers = boost::mpl::list<testing::CvodeAdams<Loose>, testing::CvodeBdf<Loose>, testing::Erk<Loose>,
+                                      testing::Rk4Aligned<Loose>, testing::CvodeAdams<Mid>, testing::CvodeBdf<Mid>,
+                                      testing::Erk<Mid>, testing::Rk4Aligned<Mid>, testing::CvodeAdams<Tight>,
+                                      testing::CvodeBdf<Tight>, testing::Erk<Tight>, testing::Rk4Aligned<Tight>>;
+
+/// Flies the bouncing ball (h0 = 10 m, e = 0.5, 4 s: four bounces) and checks every bounce
+/// against the closed form; `clamp`: the handler also puts the ball exactly on the ground
+/// (g exactly 0 at the restart, on neither side).
+void check_bounces(const IntegratorSettings& s, bool clamp) {
+  toys::Projectile sys;
+  sys.half_gravity_mode = -1;  // the mode counts bounces here; gravity stays full
+  const double h0 = 10.0, e = 0.5;
+  Problem p = toys::bouncing_ball(sys, h0, e, 4.0);
+  if (clamp)
+    p.state_events[0].handler = [e](double, Vec y, int& mode) {
+      y[0] = 0.0;
+      y[1] = -e * y[1];
+      ++mode;
+    };
+  const auto r = integrate(p, s, {});
+  const std::vector<double> t_exact = toys::bounce_times(h0, e, 4.0);
+  // The required 1e-9 s event-time accuracy from every method that integrates the arcs exactly
+  // (ERK, RK4) and from CVODE at rtol 1e-12; CVODE's own integration error at looser rtol moves
+  // its bounces by more (≈ rtol·H/v), so there the bound is 0.01 s: a missed or doubled bounce
+  // moves the later times by at least the shortest arc, 0.36 s.
+  const bool exact = s.kind != IntegratorKind::Cvode || s.cvode.rtol <= 1e-12;
+  const double dt_max = exact ? 1e-9 : 1e-2;
+  BOOST_REQUIRE_EQUAL(t_exact.size(), 4u);
+  BOOST_REQUIRE_EQUAL(r.events.size(), t_exact.size());  // none missed, none reported twice
+  for (std::size_t k = 0; k < t_exact.size(); ++k)
+    BOOST_TEST(std::abs(r.events[k].t - t_exact[k]) < dt_max, "bounce " << k << ": dt " << r.events[k].t - t_exact[k]);
+  BOOST_TEST(r.mode_final == static_cast<int>(t_exact.size()));
+  BOOST_TEST(r.stats.restarts == static_cast<long>(t_exact.size()));
+  BOOST_TEST(r.y_final[0] < 0.0);  // in the air at t_end (z down), never below the ground
+}
 
 }  // namespace
 
@@ -106,20 +146,19 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(handler_changes_mode_at_apogee, S, Steppers) {
   BOOST_TEST(rec.back().mode == 1);
 }
 
-BOOST_AUTO_TEST_CASE_TEMPLATE(bouncing_ball_handler_changes_state, S, SteppersButErk) {
+BOOST_AUTO_TEST_CASE_TEMPLATE(bouncing_ball_handler_changes_state, S, BallSteppers) {
   // Dropped from h0: impacts at t1 = sqrt(2h0/g), then t_{k+1} = t_k + 2·e^k·v1/g with
-  // v1 = g·t1; the handler reverses and scales vz and counts bounces in the mode.
-  toys::Projectile sys;
-  sys.half_gravity_mode = -1;  // the mode counts bounces here; gravity stays full
-  const double h0 = 10.0, e = 0.5;
-  const Problem p = toys::bouncing_ball(sys, h0, e, 4.0);
-  const auto r = integrate(p, S::settings(), {});
-  const std::vector<double> t_exact = toys::bounce_times(h0, e, 4.0);
-  BOOST_REQUIRE_EQUAL(r.events.size(), t_exact.size());  // no bounce reported twice
-  for (std::size_t k = 0; k < t_exact.size(); ++k)
-    BOOST_TEST(std::abs(r.events[k].t - t_exact[k]) < 1e-9, "bounce " << k << ": dt " << r.events[k].t - t_exact[k]);
-  BOOST_TEST(r.mode_final == static_cast<int>(t_exact.size()));
-  BOOST_TEST(r.stats.restarts == static_cast<long>(t_exact.size()));
+  // v1 = g·t1; the handler reverses and scales vz and counts bounces in the mode. After each
+  // bounce g (the altitude) starts at the root's round-off on the crossed side (≈ −4e-13 m):
+  // a stepper whose next step spans the whole arc ends on that side again, and only the
+  // driver's re-arming rule (event_driver.cpp) finds the next bounce.
+  check_bounces(S::settings(), false);
+}
+
+BOOST_AUTO_TEST_CASE_TEMPLATE(bouncing_ball_handler_leaves_g_exactly_zero, S, BallSteppers) {
+  // The handler also sets the altitude to exactly 0: g is on neither side at the restart, and
+  // the zero-start rule must not fire it again there (it just fired); the next bounce is found.
+  check_bounces(S::settings(), true);
 }
 
 BOOST_AUTO_TEST_CASE_TEMPLATE(event_with_g_stuck_at_zero_is_reported_once, S, Steppers) {

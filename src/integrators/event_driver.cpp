@@ -53,6 +53,7 @@ class Driver {
     buf_.g_lo.assign(m_, 0.0);
     buf_.g_hi.assign(m_, 0.0);
     buf_.zero.assign(m_, 0);
+    buf_.rearm.assign(m_, 0);
     buf_.fired_t.assign(m_, kNaN);
     buf_.roots.assign(m_, 0);
     buf_.y_ev.assign(n_ * m_, 0.0);
@@ -81,7 +82,9 @@ class Driver {
 
   Next after_step(const StepResult& r, bool null_step);
   Next fire_at_step_start(const std::vector<std::size_t>& fire, bool& discarded);
-  void locate(std::size_t i, double t_a, double h, double g_lo, double g_hi);
+  void locate(std::size_t i, double t_a, double a, double g_a, double h, double g_b);
+  void rearm_after_jump(std::size_t i, ConstVec y_before);
+  void recross(std::size_t i, double t_a, double h);
   void restart();
   void eval_g(double t, ConstVec y, std::vector<double>& g) {
     event_values(p_, t, y, branch_, g);
@@ -143,17 +146,18 @@ class Driver {
   std::chrono::steady_clock::time_point wall0_ = std::chrono::steady_clock::now();
 };
 
-/// Locates event i inside (0, h] of the step from t_a by Illinois regula falsi on the stepper's
-/// dense output (bisection after 30 iterations) until the bracket is ≤ 1e-12 s; the reported
-/// time is the bracket end on the crossed side. No early exit on g == 0: g may be 0 on a whole
-/// interval (a step function); the bracket is shrunk regardless, so the first zero is found.
-void Driver::locate(std::size_t i, double t_a, double h, double g_lo, double g_hi) {
+/// Locates event i inside (a0, h] of the step from t_a (g = g_a at t_a + a0, g_b at the step end
+/// t_a + h, on the crossed side) by Illinois regula falsi on the stepper's dense output
+/// (bisection after 30 iterations) until the bracket is ≤ 1e-12 s; the reported time is the
+/// bracket end on the crossed side. No early exit on g == 0: g may be 0 on a whole interval (a
+/// step function); the bracket is shrunk regardless, so the first zero is found.
+void Driver::locate(std::size_t i, double t_a, double a0, double g_a, double h, double g_b) {
   const StateEvent& ev = p_.state_events[i];
-  const auto crossed = [g_lo](double f) { return g_lo < 0.0 ? f >= 0.0 : f <= 0.0; };
+  const auto crossed = [g_a](double f) { return g_a < 0.0 ? f >= 0.0 : f <= 0.0; };
   const Vec yb = event_state(i);  // state at the crossed end b of the bracket
   const ConstVec y_end = st_.y();
   std::copy(y_end.begin(), y_end.end(), yb.begin());
-  double a = 0.0, fa = g_lo, b = h, fb = g_hi;
+  double a = a0, fa = g_a, b = h, fb = g_b;
   int side = 0;  // which end moved last: -1 = b, +1 = a (Illinois bookkeeping)
   for (int it = 0; it < kMaxLocateIterations && b - a > kEventTimeTol; ++it) {
     double c = it < kIllinoisIterations ? b - fb * (b - a) / (fb - fa) : 0.5 * (a + b);
@@ -175,6 +179,42 @@ void Driver::locate(std::size_t i, double t_a, double h, double g_lo, double g_h
     }
   }
   buf_.tau[i] = b;
+}
+
+/// The re-arming rule's probe time after a restart at t [s]: far beyond a located root's
+/// round-off (≤ 1e-12 s for the driver, ≈ 100·ε·t for CVODE/ARKODE), below the 1e-9 s
+/// event-time accuracy, and relative at large t as a time's own resolution is.
+double rearm_probe(double t) noexcept { return 1e-9 * std::max(1.0, std::abs(t)); }
+
+/// Event i fired at the restart (y_before: the state it was recorded with) and a handler ran:
+/// if the state jumped, its g there is the located root's round-off, on the side just crossed
+/// — it is re-armed, and the first step's end is checked by recross().
+void Driver::rearm_after_jump(std::size_t i, ConstVec y_before) {
+  const ConstVec y = st_.y();
+  if (!std::equal(y.begin(), y.end(), y_before.begin())) buf_.rearm[i] = 1;
+}
+
+/// The re-arming rule for the first step [t_a, t_a + h] after a restart at a root of event i
+/// whose handler moved the state. g(t_a) is that root's round-off (say −4e-13 m, a bouncing
+/// ball just below the ground), so its sign is not the side the state moves to. The side is
+/// read from g at the probe time t_a + τ, τ = min(h/2, rearm_probe(t_a)) (dense output): if g
+/// is strictly on one side there and strictly on the other, in the event's direction, at the
+/// step end, g∘(dense output) is continuous, so it has a root in (τ, h] (intermediate values):
+/// it is located by the same bracketing as every driver-located event, whether or not the step
+/// ends show a sign change (a stepper's root finder sees only the round-off start and the end:
+/// a step of ERK over a whole exactly integrated arc ends on the crossed side again). If g at
+/// the probe is on the step end's side (or 0), the state moved that way and, under the
+/// one-sign-change-per-step assumption of every step-end root test, did not come back.
+void Driver::recross(std::size_t i, double t_a, double h) {
+  const StateEvent& ev = p_.state_events[i];
+  const double gb = buf_.g_hi[i];
+  if (!strictly_beyond(ev.direction, gb)) return;
+  const double tau = std::min(0.5 * h, rearm_probe(t_a));
+  const double gp = ev.g(t_a + tau, st_.dense(t_a + tau, tau), branch_);
+  ++res_.stats.root_evals;
+  if (!(gb > 0.0 ? gp < 0.0 : gp > 0.0)) return;
+  locate(i, t_a, tau, gp, h, gb);
+  buf_.crossings.push_back({i, t_a + buf_.tau[i]});
 }
 
 /// Re-initialises the stepper at (t_, y()) and re-reads the event functions there: a state jump
@@ -210,6 +250,7 @@ Driver::Next Driver::fire_at_step_start(const std::vector<std::size_t>& fire, bo
   bool handled = false, terminal = false;
   for (std::size_t i : fire) act(ev[i].handler, ev[i].terminal, ev[i].name, handled, terminal);
   if (terminal) return Next::Terminal;
+  for (std::size_t i : fire) rearm_after_jump(i, buf_.y_good);
   project(y);
   save_good();
   restart();
@@ -230,7 +271,8 @@ Driver::Next Driver::after_step(const StepResult& r, bool null_step) {
   buf_.zero_fire.clear();
   if (!null_step) {
     const bool any_zero = std::any_of(buf_.zero.begin(), buf_.zero.end(), [](char z) { return z != 0; });
-    if (!st_.finds_roots() || any_zero) eval_g(t_b, yb, buf_.g_hi);
+    const bool any_rearm = std::any_of(buf_.rearm.begin(), buf_.rearm.end(), [](char z) { return z != 0; });
+    if (!st_.finds_roots() || any_zero || any_rearm) eval_g(t_b, yb, buf_.g_hi);
     for (std::size_t i = 0; i < m_; ++i) {
       if (!buf_.zero[i] || buf_.g_hi[i] == 0.0) continue;
       buf_.zero[i] = 0;
@@ -253,10 +295,17 @@ Driver::Next Driver::after_step(const StepResult& r, bool null_step) {
     } else {
       for (std::size_t i = 0; i < m_; ++i) {
         if (!crosses(sev[i].direction, buf_.g_lo[i], buf_.g_hi[i])) continue;
-        locate(i, t_a, t_b - t_a, buf_.g_lo[i], buf_.g_hi[i]);
+        locate(i, t_a, 0.0, buf_.g_lo[i], t_b - t_a, buf_.g_hi[i]);
         buf_.crossings.push_back({i, t_a + buf_.tau[i]});
       }
     }
+    if (any_rearm)  // the re-arming rule, for the first step after the restart only
+      for (std::size_t i = 0; i < m_; ++i) {
+        if (!buf_.rearm[i]) continue;
+        buf_.rearm[i] = 0;
+        if (std::none_of(buf_.crossings.begin(), buf_.crossings.end(), [i](const Crossing& c) { return c.i == i; }))
+          recross(i, t_a, t_b - t_a);
+      }
   }
   if (r.root) steps_since_output_ = 0;
 
@@ -327,6 +376,9 @@ Driver::Next Driver::after_step(const StepResult& r, bool null_step) {
       kink = kink || sev[it.index].restart;
     }
   if (terminal) return Next::Terminal;
+  if (handled)
+    for (const Item& it : buf_.items)
+      if (it.order == 1 && it.t == t_) rearm_after_jump(it.index, event_state(it.index));
   const bool discontinuity = !buf_.pending_time.empty() && st_.restarts_at_discontinuities();
   if (handled || discontinuity) project(st_.y());
   save_good();

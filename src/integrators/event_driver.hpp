@@ -22,6 +22,14 @@
 //    the time it was last 0: its handler runs there, the step is discarded, the integration
 //    restarts from that state. A g that is identically 0 never fires; an event never fires
 //    twice at one time.
+//  * Re-arming after a state jump: an event that fired where a handler then changed the state
+//    (not only the mode) has g at the restart at the root's round-off, on either side. For the
+//    first step after that restart the side the state moved to is read from g at
+//    ta + min(h/2, 1e-9 s·max(1, |t|)) on dense output; if the step end is strictly on the other
+//    side, in the event's direction, the root between the two is located by the driver's
+//    bracketing (intermediate values on the continuous dense output) even when the step ends
+//    show no sign change (a step spanning the whole next arc). The argument: event_driver.cpp,
+//    Driver::recross.
 //  * A solver failure ends the run with Status::SolverFailure, the last good state and
 //    everything recorded up to it. A model error in flight ends the run the same way, on the
 //    latest state reached, with a step_left_model_range() message (status model_range), for
@@ -55,6 +63,7 @@ struct DriverWorkspace {
   std::vector<double> fired_t;  ///< time each event last fired (NaN: never)
   std::vector<double> y_ev, tau;
   std::vector<char> zero;       ///< g exactly 0 since the last (re)start
+  std::vector<char> rearm;      ///< fired at the (re)start, whose state a handler changed
   std::vector<int> roots;
   std::vector<Crossing> crossings;
   std::vector<Item> items;
