@@ -34,3 +34,8 @@ target_compile_definitions(bench_implicit_coast PRIVATE BALSIM_SOURCE_DIR="${CMA
 add_executable(bench_legacy bench_legacy.cpp)
 target_link_libraries(bench_legacy PRIVATE balsim_core benchmark::benchmark)
 target_compile_definitions(bench_legacy PRIVATE BALSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# ERK at the dispersion level: controller settings and tables, work and impact error
+# (docs/integrators.md):  build/bench/bench_erk_controller [--one-flight=robot9 …]
+add_executable(bench_erk_controller bench_erk_controller.cpp)
+target_link_libraries(bench_erk_controller PRIVATE balsim_core)
+target_compile_definitions(bench_erk_controller PRIVATE BALSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

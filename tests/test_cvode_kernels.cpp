@@ -9,6 +9,7 @@
 
 #include "balsim/dynamics/six_dof.hpp"
 #include "balsim/integrators/cvode_integrator.hpp"
+#include "balsim/integrators/accuracy.hpp"
 #include "balsim/io/vehicle_loader.hpp"
 #include "balsim/sim/simulation.hpp"
 #include "integrator_toys.hpp"
@@ -93,4 +94,37 @@ BOOST_AUTO_TEST_CASE(vehicle_flights_are_bit_identical_with_stock_kernels) {
       BOOST_TEST(differing == 0u);
     }
   }
+}
+
+BOOST_AUTO_TEST_CASE(erk_flights_are_bit_identical_with_stock_kernels) {
+  // ERKStep calls N_VLinearCombination for every stage, solution and interpolation (the one
+  // fused operation the kernels set): Dormand–Prince and Cash–Karp at the dispersion and the
+  // reference tolerances, with rows (dense output at every sample) and without.
+  for (const char* name : {"mk66", "robot9", "crv7_bats"})
+    for (const char* table : {"dormand-prince-7-4-5", "cash-karp-6-4-5"})
+      for (double rtol : {1e-5, 1e-9})
+        for (bool rows : {true, false}) {
+          BOOST_TEST_CONTEXT(name << " " << table << " rtol " << rtol << " rows " << rows) {
+            const SixDof sys(load_vehicle(std::string(BALSIM_SOURCE_DIR) + "/vehicles/" + name + ".yaml"));
+            RunOptions o;
+            o.integrator = IntegratorKind::Erk;
+            o.record_rows = rows;
+            o.erk.table = table;
+            o.erk.rtol = rtol;
+            o.erk.atol_groups = kToleranceGroupSizes.scaled(rtol);
+            o.erk.stock_vector_kernels = true;
+            const FlightResult a = simulate(sys, o);
+            o.erk.stock_vector_kernels = false;
+            const FlightResult b = simulate(sys, o);
+            BOOST_TEST(a.summary.status == "ok");
+            BOOST_TEST(a.summary.status == b.summary.status);
+            same_stats(a.integration.stats, b.integration.stats);
+            BOOST_TEST(same_bits(a.integration.y_final, b.integration.y_final));
+            BOOST_REQUIRE(a.rows.size() == b.rows.size());
+            std::size_t differing = 0;
+            for (std::size_t i = 0; i < a.rows.size(); ++i)
+              if (!same_bits(a.rows[i], b.rows[i]) || a.row_event[i] != b.row_event[i]) ++differing;
+            BOOST_TEST(differing == 0u);
+          }
+        }
 }

@@ -69,6 +69,12 @@ void validate_erk_settings(const ErkSettings& s) {
   if (s.max_steps <= 0) throw InputError("erk.max_steps", "must be > 0");
   if (!(s.h_init >= 0.0)) throw InputError("erk.h_init", "must be >= 0 (0 = automatic)");
   if (!(s.h_max >= 0.0)) throw InputError("erk.h_max", "must be >= 0 (0 = unlimited)");
+  if (s.adaptivity < -1 || s.adaptivity > 5) throw InputError("erk.adaptivity", "must be -1 (default) or 0 … 5");
+  if (!(s.safety >= 0.0 && s.safety < 1.0)) throw InputError("erk.safety", "must be in (0, 1) (0 = default)");
+  if (!(s.error_bias == 0.0 || s.error_bias >= 1.0)) throw InputError("erk.error_bias", "must be >= 1 (0 = default)");
+  if (!(s.max_growth == 0.0 || s.max_growth > 1.0)) throw InputError("erk.max_growth", "must be > 1 (0 = default)");
+  if (!(s.max_efail_growth >= 0.0 && s.max_efail_growth <= 1.0))
+    throw InputError("erk.max_efail_growth", "must be in (0, 1] (0 = default)");
   if (table_id(s.table) == ARKODE_ERK_NONE) {
     std::string all;
     for (const auto& n : erk_table_names()) all += (all.empty() ? "" : ", ") + n;
@@ -230,6 +236,11 @@ class ErkStepper final : public Stepper {
     ck(ERKStepSetMaxNumSteps(m, s_.max_steps), "ERKStepSetMaxNumSteps");
     if (s_.h_init > 0.0) ck(ERKStepSetInitStep(m, s_.h_init), "ERKStepSetInitStep");
     if (s_.h_max > 0.0) ck(ERKStepSetMaxStep(m, s_.h_max), "ERKStepSetMaxStep");
+    if (s_.adaptivity >= 0) ck(ERKStepSetAdaptivityMethod(m, s_.adaptivity, 1, 0, nullptr), "ERKStepSetAdaptivityMethod");
+    if (s_.safety > 0.0) ck(ERKStepSetSafetyFactor(m, s_.safety), "ERKStepSetSafetyFactor");
+    if (s_.error_bias > 0.0) ck(ERKStepSetErrorBias(m, s_.error_bias), "ERKStepSetErrorBias");
+    if (s_.max_growth > 0.0) ck(ERKStepSetMaxGrowth(m, s_.max_growth), "ERKStepSetMaxGrowth");
+    if (s_.max_efail_growth > 0.0) ck(ERKStepSetMaxEFailGrowth(m, s_.max_efail_growth), "ERKStepSetMaxEFailGrowth");
   }
 
   struct Counters {

@@ -80,6 +80,31 @@ void scale(Real c, N_Vector x, N_Vector z) {
   map1(len(x), data(x), data(z), [c](Real u) { return c * u; });
 }
 
+// z = Σ c_j X_j as SUNDIALS' fallback for an unset nvlinearcombination computes it
+// (nvector.c: N_VScale(c_0, X_0, z), then N_VLinearSum(c_j, X_j, 1, z, z) for j = 1 …, which
+// the b == 1 case of linear_sum above computes as c_j·x + z): per element, in the same order,
+// so bit-identical, without nvec calls through the ops table. An X_j (j ≥ 1) that is z:
+// the fallback's own sequence of calls.
+int linear_combination(int nvec, Real* c, N_Vector* X, N_Vector z) {
+  const Index n = len(z);
+  Real* zd = data(z);
+  bool aliased = false;  // z among X_1 …: the fallback's sequence of calls itself
+  for (int j = 1; j < nvec; ++j) aliased = aliased || data(X[j]) == zd;
+  if (aliased) {
+    scale(c[0], X[0], z);
+    for (int j = 1; j < nvec; ++j) linear_sum(c[j], X[j], 1.0, z, z);
+    return 0;
+  }
+  map1(n, data(X[0]), zd, [a = c[0]](Real u) { return a * u; });
+  for (int j = 1; j < nvec; ++j) {
+    const Real* __restrict xj = data(X[j]);
+    Real* __restrict zr = zd;
+    const Real a = c[j];
+    for (Index i = 0; i < n; ++i) zr[i] = a * xj[i] + zr[i];
+  }
+  return 0;
+}
+
 void abs_v(N_Vector x, N_Vector z) {
   map1(len(x), data(x), data(z), [](Real u) { return std::fabs(u); });
 }
@@ -175,6 +200,7 @@ void use_fast_serial_kernels(N_Vector v) noexcept {
   o->nvcompare = compare;
   o->nvinvtest = inv_test;
   o->nvinvtestlocal = inv_test;
+  o->nvlinearcombination = linear_combination;
 }
 
 }  // namespace balsim::detail

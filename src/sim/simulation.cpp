@@ -262,6 +262,10 @@ FlightResult simulate(const SixDof& sys, const RunOptions& opt, IntegratorSessio
   // Kink events serve error-controlled steps only (KinkSettings).
   Problem p = make_problem(sys, opt.sample_dt, integrator_info(opt.integrator).adaptive ? opt.kinks : KinkSettings{});
   p.budget = effective_budget(opt);
+  // Without rows the samples are dropped unread: no grid, so the driver does not evaluate the
+  // dense output for them (≈ 11 % of an ERK dispersion flight). Steps never depend on samples;
+  // the legacy loop takes its output interval from p.sample_dt.
+  if (!opt.record_rows && opt.integrator != IntegratorKind::Legacy) p.sample_dt = 0.0;
 
   auto& sum = res.summary;
   std::vector<double> row;

@@ -75,6 +75,15 @@ struct ErkSettings {
   long max_steps = 2000000;  ///< most steps between two outputs
   double h_init = 0.0;       ///< 0 → ARKODE's own estimate
   double h_max = 0.0;        ///< 0 → unlimited
+  /// ARKODE's step-size controller (docs/integrators.md, "ERK's step-size controller"); each
+  /// value at its "ARKODE's default" setting leaves that call out. ERKStepSetAdaptivityMethod:
+  /// -1 default (PID), 0 PID, 1 PI, 2 I, 3 explicit Gustafsson, 4 implicit Gustafsson, 5 ImEx
+  /// Gustafsson, each with ARKODE's default parameters and the embedding's order.
+  int adaptivity = -1;
+  double safety = 0.0;            ///< ERKStepSetSafetyFactor, in (0, 1); 0 → default (0.96)
+  double error_bias = 0.0;        ///< ERKStepSetErrorBias, ≥ 1; 0 → default (1.5)
+  double max_growth = 0.0;        ///< ERKStepSetMaxGrowth, > 1; 0 → default (20)
+  double max_efail_growth = 0.0;  ///< ERKStepSetMaxEFailGrowth, in (0, 1]; 0 → default (0.3)
   bool stock_vector_kernels = false;  ///< as CvodeSettings::stock_vector_kernels
   bool operator==(const ErkSettings&) const = default;
 };
