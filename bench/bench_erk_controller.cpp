@@ -8,11 +8,12 @@
 //       CSV vehicle,config,rtol,impact_err_m,steps,rhs_evals,etf,cpu_ms (median of 5 flights
 //       without rows on one IntegratorSession)
 //   bench_erk_controller --one-flight=robot9 [--repeat=N] [--config=NAME] [--rtol=R]
-//       N flights of one configuration (default: the dispersion preset) without rows, for
-//       callgrind:  valgrind --tool=callgrind --toggle-collect='balsim::simulate*' …
+//       N flights of one configuration (default: the dispersion preset) without rows on one
+//       session, with the median CPU time per flight; for callgrind:  valgrind --tool=callgrind --toggle-collect='balsim::simulate*' …
 // Configurations: "default" (ARKODE 6.4's controller, Dormand–Prince 5(4)), one controller
 // setting changed at a time (ERKStepSetAdaptivityMethod, SetSafetyFactor, SetErrorBias,
 // SetMaxGrowth, SetMaxEFailGrowth), and other embedded tables with the default controller.
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -115,11 +116,17 @@ int main(int argc, char** argv) {
     o.record_rows = false;
     IntegratorSession session;
     FlightResult r;
-    for (int k = 0; k < repeat; ++k) r = simulate(sys, o, &session);
+    std::vector<double> ms;
+    for (int k = 0; k < repeat; ++k) {
+      const double t0 = thread_cpu_s();
+      r = simulate(sys, o, &session);
+      ms.push_back(1e3 * (thread_cpu_s() - t0));
+    }
+    std::sort(ms.begin(), ms.end());
     const SolverStats& s = r.integration.stats;
-    std::printf("%s %s rtol %g: status %s, %ld steps, %ld rhs, %ld etf, %ld g, %ld restarts\n", one.c_str(),
-                c->name.c_str(), o.erk.rtol, r.summary.status.c_str(), s.steps, s.rhs_evals, s.error_test_failures,
-                s.root_evals, s.restarts);
+    std::printf("%s %s rtol %g: status %s, %ld steps, %ld rhs, %ld etf, %ld g, %ld restarts, median %.3f ms\n",
+                one.c_str(), c->name.c_str(), o.erk.rtol, r.summary.status.c_str(), s.steps, s.rhs_evals,
+                s.error_test_failures, s.root_evals, s.restarts, ms[ms.size() / 2]);
     return 0;
   }
   if (names.empty()) names = {"robot9", "mk66", "crv7_bats"};
@@ -129,7 +136,8 @@ int main(int argc, char** argv) {
     const FlightResult rr = reference_flight(sys);
     for (const Config& c : all)
       for (double r : {1e-3, 3e-4, 1e-4, 3e-5, 1e-5}) {
-        const RunOptions o = options(c, r);
+        RunOptions o = options(c, r);
+        o.record_rows = false;  // counts of the flight that is timed (no samples: no dense output)
         const FlightResult f = simulate(sys, o);
         if (f.summary.status != "ok") {
           std::printf("%s,%s,%.0e,failed: %s\n", name.c_str(), c.name.c_str(), r, f.summary.status.c_str());
