@@ -16,7 +16,9 @@ Relative difference of a quantity at a row: |balsim − listing| / max(|listing|
 floor = 1e-3 × the largest |listing| of that quantity over the shot (a quantity that crosses
 zero — the cross range, a rate, the height at the end — is compared against a thousandth of its
 own scale there, i.e. to 1e-12 of its scale absolutely, not against its momentary value); a quantity whose largest |listing| is below
-1e-12 (SI) is identically zero in the listing and is compared absolutely.
+1e-12 (SI) is identically zero in the listing and is compared absolutely. The rates q and r
+are held against max(|(q, r)|, floor): they are the two components of the lateral rate on axes
+that roll with the body (PAIRS below).
 Exit status 0 when every difference is ≤ tol, 1 otherwise, 2 on bad input.
 """
 import csv
@@ -38,6 +40,11 @@ DEG = 180.0 / math.pi
 
 ANGLES = ("phi", "psi")
 FLOOR = 1e-3  # near zero a quantity is compared against 1e-3 × its largest |value| in the shot
+# q and r are the components of one vector, the lateral rate, on axes that roll with the body (a
+# spinning deck turns them through 360° every second): a roll angle that differs by δφ (round-off
+# accumulated over hundreds of radians of roll) moves each by |(q, r)|·δφ whatever its momentary
+# value, so each is compared against the magnitude |(q, r)| of the listing's row at least.
+PAIRS = {"q": ("q", "r"), "r": ("q", "r")}
 E_NUM = re.compile(r"^[-+]?\d\.\d{16}E[-+]\d{2,3}$")
 WIDTH = {1: 10, 2: 10, 3: 11, 4: 13, 5: 10, 6: 11}
 
@@ -191,7 +198,8 @@ def compare_shot(lrows, brows, summary, bsum, tol, norol, first_shot):
                 d = abs(math.remainder(br[k] - lr[k], 360.0))
             if k == "alpha":  # ATAN(W/U) (912) is atan2 ± 180° when the airspeed's u < 0
                 d = abs(math.remainder(br[k] - lr[k], 180.0))
-            rel = d if scale < 1e-12 else d / max(abs(lr[k]), FLOOR * scale)
+            ref = math.hypot(*(lr[j] for j in PAIRS[k])) if k in PAIRS else abs(lr[k])
+            rel = d if scale < 1e-12 else d / max(ref, FLOOR * scale)
             if rel > worst or at is None:
                 worst, at = rel, lr["t"]
         res[k] = (worst, at)

@@ -104,9 +104,9 @@ void Emitter::remember(double t, ConstVec y, int mode) {
   last_mode_ = mode;
 }
 
-void Emitter::record(RecordKind kind, double t, ConstVec y, int mode) {
+void Emitter::record(RecordKind kind, double t, ConstVec y, int mode, const SuppliedTerms* held) {
   remember(t, y, mode);
-  if (rec_) rec_(Record{kind, t, y, mode, nullptr});
+  if (rec_) rec_(Record{kind, t, y, mode, nullptr, held});
 }
 
 void Emitter::event(const std::string& name, double t, ConstVec y, int mode) {

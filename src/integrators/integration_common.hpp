@@ -60,7 +60,7 @@ class SampleGrid {
 class Emitter {
  public:
   Emitter(const Recorder& rec, std::vector<EventHit>& hits) : rec_(rec), hits_(hits) {}
-  void record(RecordKind kind, double t, ConstVec y, int mode);
+  void record(RecordKind kind, double t, ConstVec y, int mode, const SuppliedTerms* held = nullptr);
   void event(const std::string& name, double t, ConstVec y, int mode);
   /// Time of the latest record or event sent (−∞ before the first).
   double last_t() const noexcept { return last_t_; }

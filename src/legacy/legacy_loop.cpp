@@ -92,6 +92,15 @@ class LegacyLoop {
     for (const Pending& p : pending_) out_.event(p.name, p.t, p.y, p.mode);
     pending_.clear();
   }
+  /// Listing switch multi_motor_simplifications: a row prints the block's mass properties,
+  /// thrust and flows (OUTPU prints XIX … of the last block pass, whose FSMOT was carried from
+  /// the pass before); otherwise null, the row is evaluated at (t, y).
+  const SuppliedTerms* row_terms(const PassState& c) {
+    if (!v_.listing.multi_motor_simplifications) return nullptr;
+    held_ = SuppliedTerms{&c.blk.mass, &c.blk.thrust, &c.blk.flow_kgps, c.blk.thrust.plume_drag,
+                          c.blk.thrust.plume_normal, c.blk.thrust.plume_cp};
+    return &held_;
+  }
   /// Height above the launch point less ALTST, from the Earth model (flat: −ZI − ALTST).
   double height_g(const PassState& c) const { return c.fp.height_m - v_.sim.alt_stop_m; }
 
@@ -107,6 +116,7 @@ class LegacyLoop {
   std::size_t di_ = 0;
   std::vector<double> sx_, c1_, c2_, c3_, c4_, scratch_;
   std::vector<Pending> pending_;
+  SuppliedTerms held_;         ///< row_terms()
   PassState prev_;             ///< the previous full step (PassState::keep: of its fp only height_m)
   LegacyTotals tot_;
   double delt_ = 0.0, ptime_ = 0.0;
@@ -248,7 +258,7 @@ bool LegacyLoop::full_step(PassState& c, bool first, double h, double tb) {
   // test always passes; that row is recorded before the events at t = 0 (e.g. an ignition).
   const bool output = c.time - ptime_ + .001 * delt_ >= 0.0;
   if (first) {
-    out_.record(RecordKind::Initial, c.time, c.y, c.mode);
+    out_.record(RecordKind::Initial, c.time, c.y, c.mode, row_terms(c));
     ptime_ = ptime_ + delpt_;
     ++tot_.rows;
   }
@@ -257,11 +267,11 @@ bool LegacyLoop::full_step(PassState& c, bool first, double h, double tb) {
     ++tot_.rows;
     if (end_alt) out_.event("termination", c.time, c.y, c.mode);
     ended_by_altitude_ = end_alt;
-    out_.record(RecordKind::Final, c.time, c.y, c.mode);
+    out_.record(RecordKind::Final, c.time, c.y, c.mode, row_terms(c));
     return true;
   }
   if (output && !first) {
-    out_.record(RecordKind::Sample, c.time, c.y, c.mode);
+    out_.record(RecordKind::Sample, c.time, c.y, c.mode, row_terms(c));
     ptime_ = ptime_ + delpt_;
     ++tot_.rows;
   }

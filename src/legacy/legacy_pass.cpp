@@ -39,7 +39,8 @@ void legacy_block(const SixDof& sys, double t, ConstVec y, double t_branch, Froz
   for (std::size_t i = 0; i < ns; ++i) flow[i] = prop.stage_at(i, tb, t).flow_kgps;
   std::array<double, kMaxStages> fsmot{};  // listing switch multi_motor_simplifications
   const std::size_t nf = v.listing.multi_motor_simplifications ? ns : 0;
-  if (nf != 0) prop.listing_fsmot(t, std::span<double>(fsmot.data(), nf));
+  // FSMOT is carried from the previous block pass (b.fsmot_left), not found from TIME.
+  if (nf != 0) b.fsmot_left = prop.listing_fsmot_pass(t, b.fsmot_left, std::span<double>(fsmot.data(), nf));
   const bool same = b.weighed && same_bits(mp, b.weighed_propellant_kg, ns) &&
                     same_bits(flow, b.weighed_flow_kgps, ns) && same_bits(fsmot, b.weighed_fsmot, nf);
   b.weighed_propellant_kg = mp;

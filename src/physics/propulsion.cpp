@@ -289,31 +289,42 @@ double Propulsion::ignition_time(std::size_t i) const { return at(i).t_ig; }
 double Propulsion::burnout_time(std::size_t i) const { return at(i).t_bo; }
 double Propulsion::exhaustion_time(std::size_t i) const { return at(i).t_ex; }
 
+namespace {
+
+// FSMOT = FLOAT(1+NMOT(I)/2)/FLOAT(NMOT(I)), set at 304 for burning stages only (seed ~1480).
+double stage_fsmot(double n_motors) {
+  const int n = static_cast<int>(n_motors);
+  return static_cast<double>(1 + n / 2) / static_cast<double>(n);
+}
+
+}  // namespace
+
+double Propulsion::listing_fsmot_pass(double t, double carry, std::span<double> out) const noexcept {
+  if (stages_.empty()) return carry;
+  if (std::isnan(carry)) carry = stage_fsmot(stages_.back().n_motors);  // DO 500: the last stage's
+  for (std::size_t i = 0; i < stages_.size(); ++i) {
+    const StageData& s = stages_[i];
+    // 302/304: IF(TIME−TIG(I)) 301,302,302; IF(TIME−TIG(I)−TTHRT(L,K)·CTHRT(K)) 304,304,301.
+    if (!s.failed && t - s.t_ig >= 0.0 && t - s.t_ig - s.tau.back() * s.cthrt <= 0.0) carry = stage_fsmot(s.n_motors);
+    if (i < out.size()) out[i] = carry;
+  }
+  return carry;
+}
+
 void Propulsion::listing_fsmot(double t, std::span<double> out) const noexcept {
-  // FSMOT = FLOAT(1+NMOT(I)/2)/FLOAT(NMOT(I)), set at 304 for burning stages only (seed ~1480).
-  const auto fsmot = [](const StageData& s) {
-    const int n = static_cast<int>(s.n_motors);
-    return static_cast<double>(1 + n / 2) / static_cast<double>(n);
-  };
-  const auto on = [t](const StageData& s) {  // 302/304, both ends inclusive
-    return !s.failed && t - s.t_ig >= 0.0 && t - s.t_ig - s.tau.back() * s.cthrt <= 0.0;
-  };
   if (stages_.empty()) return;
   // The value the previous passes left: the highest-numbered stage among those that burned
   // most recently before t; nothing burned yet: the last stage's (DO 500 loop).
-  double carry = fsmot(stages_.back()), latest = -kInf;
+  double carry = stage_fsmot(stages_.back().n_motors), latest = -kInf;
   for (const StageData& s : stages_) {
     if (s.failed || !(s.t_ig < t)) continue;
     const double last = std::min(s.t_bo, t);
     if (last >= latest) {
       latest = last;
-      carry = fsmot(s);
+      carry = stage_fsmot(s.n_motors);
     }
   }
-  for (std::size_t i = 0; i < stages_.size() && i < out.size(); ++i) {
-    if (on(stages_[i])) carry = fsmot(stages_[i]);
-    out[i] = carry;
-  }
+  listing_fsmot_pass(t, carry, out);
 }
 
 bool Propulsion::burning(double t) const noexcept {

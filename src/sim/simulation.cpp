@@ -141,12 +141,16 @@ void trajectory_row(const FlightPoint& fp, const Vehicle& v, std::vector<double>
   const double yT = -dx * std::sin(o.psi_rad) + dy * std::cos(o.psi_rad);
   const double aspect_az = std::atan2(yT, xT), aspect_el = std::atan2(-dz, std::hypot(xT, yT));
   const auto& m = fp.mass;
+  // physics listing1983: thrust is |F_T| — what OUTPU's table 4 prints as FX-, FY-, FZ-THR (for a
+  // stage of 2 or 3 motors FX-THR alone, its axial sum); balsim's Σ|T| over the motors the
+  // listing does not print (docs/legacy.md §7).
+  const double thrust = v.listing.any() ? fp.thrust.force_B.norm() : fp.thrust.thrust_N;
   row = {fp.t, fp.r_I.x(), fp.r_I.y(), fp.r_I.z(), fp.altitude_m, fp.height_m, speed(fp), fp.aero.V,
          fp.v_I.x(), fp.v_I.y(), fp.v_I.z(), fp.v_B.x(), fp.v_B.y(), fp.v_B.z(),
          fp.w_B.x() * kDeg, fp.w_B.y() * kDeg, fp.w_B.z() * kDeg,
          fp.euler.phi * kDeg, fp.euler.theta * kDeg, fp.euler.psi * kDeg,
          fp.aero.alpha * kDeg, fp.aero.beta * kDeg, fp.aero.mach, fp.aero.qbar,
-         m.mass_kg, fp.thrust.thrust_N, fp.aero.drag_N, m.cg_R.x(), m.cg_R.y(), m.cg_R.z(),
+         m.mass_kg, thrust, fp.aero.drag_N, m.cg_R.x(), m.cg_R.y(), m.cg_R.z(),
          m.inertia_B(0, 0), m.inertia_B(1, 1), m.inertia_B(2, 2),
          fp.atm.density_kgpm3, fp.atm.sound_speed_mps, fp.wind_I.x(), fp.wind_I.y(), fp.wind_I.z(),
          fp.rail_s_m, aspect_az * kDeg, aspect_el * kDeg, static_cast<double>(static_cast<int>(fp.mode))};
@@ -290,7 +294,8 @@ FlightResult simulate(const SixDof& sys, const RunOptions& opt, IntegratorSessio
     FlightPoint fp;
     Branch b;  // rows show the value at t itself (right limit at a discontinuity)
     b.mode = r.mode;
-    sys.evaluate(r.t, r.y, b, fp);
+    if (r.held != nullptr) sys.evaluate(r.t, r.y, b, fp, {}, *r.held);  // the legacy block's terms
+    else sys.evaluate(r.t, r.y, b, fp);
     if (opt.record_rows) {
       trajectory_row(fp, v, row);
       res.rows.push_back(row);

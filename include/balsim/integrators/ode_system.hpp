@@ -77,12 +77,18 @@ struct TimeEvent {
 /// One thing the integrator reports to the recorder.
 enum class RecordKind { Initial, Sample, Event, Final };
 
+struct SuppliedTerms;  // balsim/dynamics/six_dof.hpp
+
 struct Record {
   RecordKind kind;
   double t;
   ConstVec y;
   int mode;
   const std::string* event_name;  ///< non-null for RecordKind::Event
+  /// Non-null: terms the integrator holds at this point, which the row is evaluated with (the
+  /// legacy loop under the listing's multi-motor switch: OUTPU prints the block's mass
+  /// properties, which carry FSMOT from pass to pass). Null: the row is evaluated at (t, y).
+  const SuppliedTerms* held = nullptr;
 };
 
 using Recorder = std::function<void(const Record&)>;

@@ -25,6 +25,9 @@ struct FrozenBlock {
   /// The inputs `mass` was computed from: WTS and WTSD per stage (see the second legacy_block).
   std::array<double, kMaxStages> weighed_propellant_kg{}, weighed_flow_kgps{};
   std::array<double, kMaxStages> weighed_fsmot{};  ///< the listing's FSMOT per stage (multi-motor switch)
+  /// Multi-motor switch: the FSMOT this block pass left for the next (a static of MAIN, carried
+  /// from block pass to block pass; NaN before the first pass: loop 500's, the last stage's).
+  double fsmot_left = std::numeric_limits<double>::quiet_NaN();
   bool weighed = false;          ///< `mass` was computed from the two arrays above
   ThrustOutput thrust;           ///< about mass.cg_R; plume factors unused (see plume_drag)
   std::array<double, kMaxStages> flow_kgps{};  ///< WTSD, frozen until the next block pass
@@ -50,7 +53,8 @@ FrozenBlock legacy_block(const SixDof& sys, double t, ConstVec y,
 /// The same into `b`, which holds the previous block of the same SixDof: when the propellant
 /// and the flows are bit for bit those of `b`, its mass properties (a function of exactly
 /// those) are kept instead of recomputed — the coast, where nothing flows. Same result as
-/// `b = legacy_block(sys, t, y, t_branch)`.
+/// `b = legacy_block(sys, t, y, t_branch)`, except that with the multi-motor switch FSMOT
+/// starts from `b.fsmot_left`, the value the previous block pass left (the listing's carry).
 void legacy_block(const SixDof& sys, double t, ConstVec y, double t_branch, FrozenBlock& b);
 
 /// One pass at (t, y) on `branch` with `pass.block`'s values; fills fp and ydot (if non-empty).

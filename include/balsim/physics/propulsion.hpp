@@ -123,7 +123,16 @@ class Propulsion {
   /// stage burning at t (304's inclusive test); a stage not burning gets the value left by the
   /// last burning stage before it in stage order at t, else by the highest-numbered stage that
   /// burned most recently before t, else (nothing burned yet) the last stage's (loop 500).
+  /// A function of t alone: it cannot see when the previous block pass was, and differs from
+  /// the listing when a stage ignites or burns out between two block passes (the legacy loop
+  /// carries the value instead: listing_fsmot_pass).
   void listing_fsmot(double t, std::span<double> out) const noexcept;
+  /// The listing's FSMOT for every stage at one block pass at TIME t (loop 308), starting from
+  /// `carry`, the value the previous block pass left (FSMOT is a static of MAIN; NaN: none yet,
+  /// the last stage's of loop 500): a stage burning at t (304, both ends inclusive) sets it,
+  /// every stage is summed with the value current at its turn. Returns the value this pass
+  /// leaves for the next.
+  double listing_fsmot_pass(double t, double carry, std::span<double> out) const noexcept;
 
   /// Any stage burning at t (t_ig ≤ t < t_bo).
   bool burning(double t) const noexcept;
