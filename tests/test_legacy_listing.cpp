@@ -25,6 +25,7 @@
 #include "balsim/io/vehicle_yaml.hpp"
 #include "balsim/legacy/deck.hpp"
 #include "balsim/legacy/legacy_loop.hpp"
+#include "balsim/legacy/legacy_pass.hpp"
 #include "balsim/legacy/listing1983.hpp"
 #include "balsim/physics/aerodynamics.hpp"
 #include "balsim/physics/atmosphere.hpp"
@@ -487,6 +488,46 @@ BOOST_AUTO_TEST_CASE(multi_motor_simplifications) {
   const double change = effect_of(v, &ListingPhysics::multi_motor_simplifications);
   BOOST_TEST_MESSAGE("multi_motor_simplifications on multi_motor.dat: worst summary change " << change);
   BOOST_TEST(change > 0.0);
+}
+
+// FSMOT is a static of MAIN, set at 304 by a burning stage only: the value a block pass sums a
+// stage with is the one the previous block pass left, not one found from TIME. multi_motor.dat
+// coasts with DEL1 = 0.01 s before stage 3 (3 motors, FSMOT 2/3) ignites at 2.5 s: the block
+// passes are 2.499 (half step, nothing burning: FSMOT stays stage 1's 1) and 2.504 (stage 3 on).
+BOOST_AUTO_TEST_CASE(multi_motor_fsmot_carried_from_the_previous_block_pass) {
+  Vehicle v = deck_to_vehicle(read_deck(kFixtures + "multi_motor.dat"));
+  v.listing.multi_motor_simplifications = true;
+  const Propulsion prop(v);
+  const double third = 2.0 / 3.0;
+  std::array<double, 3> f{};
+  // Loop 500 leaves the last stage's value (NaN: no pass yet); stage 3 not burning at 0.1.
+  BOOST_TEST(prop.listing_fsmot_pass(0.1, std::nan(""), f) == 1.0);  // stage 1 burns: 1
+  BOOST_TEST(prop.listing_fsmot_pass(2.499, 1.0, f) == 1.0);         // nothing burns: kept
+  BOOST_TEST(prop.listing_fsmot_pass(2.499, third, f) == third);
+  BOOST_TEST(prop.listing_fsmot_pass(2.504, 1.0, f) == third);       // stage 3 sets it, last
+  BOOST_TEST((f == std::array<double, 3>{1.0, 1.0, third}));         // stages 1, 2: the carry
+  prop.listing_fsmot(2.504, f);  // the function of TIME: the latest burner before 2.504 is stage 3
+  BOOST_TEST((f == std::array<double, 3>{third, third, third}));
+  // The loop's block at 2.504 after the one at 2.499 sums stage 2's pair with 1: I_xx larger
+  // than a block that had seen stage 3 burn (after 2.503) by stage 2's P·r²·(1 − 2/3).
+  const SixDof sys(v);
+  std::vector<double> y = sys.initial_state();
+  const std::size_t m2 = sys.layout().m_prop + 1;
+  y[sys.layout().m_prop] = 0.0;  // stage 1 burnt out; stage 2 keeps what it has (a coast)
+  FrozenBlock after_coast, after_burn;
+  legacy_block(sys, 0.5, y, std::nan(""), after_coast);  // stage 1 burning: FSMOT = 1
+  BOOST_TEST(after_coast.fsmot_left == 1.0);
+  legacy_block(sys, 2.499, y, std::nan(""), after_coast);
+  legacy_block(sys, 2.504, y, std::nan(""), after_coast);
+  legacy_block(sys, 2.503, y, std::nan(""), after_burn);
+  legacy_block(sys, 2.504, y, std::nan(""), after_burn);
+  BOOST_TEST(after_coast.weighed_fsmot[1] == 1.0);
+  BOOST_TEST(after_burn.weighed_fsmot[1] == third);
+  BOOST_TEST(after_coast.fsmot_left == third);  // both leave stage 3's value for the next pass
+  BOOST_TEST(after_burn.fsmot_left == third);
+  const double r2 = v.stages[1].propellant_cg.r_m;
+  BOOST_TEST(after_coast.mass.inertia_B(0, 0) - after_burn.mass.inertia_B(0, 0) == y[m2] * r2 * r2 / 3.0,
+             tt::tolerance(1e-9));  // a difference of two sums that agree to ~1e-2
 }
 
 // NALTA = 1: RHFCT, VSFCT from ATMOS at ALTO (tests/fixtures/atmos_abs.dat: 295 K, 2050 lb/ft²).
