@@ -37,7 +37,7 @@ endif()
 # The 1983 listing compiled with gfortran (validation/listing1983/balsim1983.f) against
 # `balsim run DECK --integrator legacy --physics listing1983`: every summary quantity and every
 # comparable trajectory column within 1e-9 relative (scripts/listing1983.sh, docs/legacy.md §7).
-set(BALSIM_LISTING_DECKS "single_stage two_stage wind_atmos atmos_abs multi_motor")
+set(BALSIM_LISTING_DECKS "single_stage two_stage wind_atmos atmos_abs multi_motor burnout_inclusive")
 add_test(NAME listing1983_parity
          COMMAND bash -c "for d in ${BALSIM_LISTING_DECKS}; do echo \"== $d\"; \
 BALSIM=$<TARGET_FILE:balsim> LISTING_EXE=${CMAKE_CURRENT_BINARY_DIR}/balsim1983 \

@@ -411,11 +411,10 @@ BOOST_AUTO_TEST_CASE(intpl_bracket_tolerance_extrapolates_past_a_breakpoint) {
 
 // 304 is inclusive: at TIME = TIG + CTHRT·τ_last exactly the stage thrusts with the last value.
 BOOST_AUTO_TEST_CASE(burnout_inclusive_thrusts_at_the_last_table_point) {
-  // single_stage.dat with a table ending at 1.125 s on 146.6 lbf and dyadic steps (1/128,
-  // 1/256 s), so that TIME reaches 1.125 exactly (every half step is exact in binary). This
-  // edited deck is also at parity with the compiled listing (scripts/listing1983.sh: 7e-11).
-  const Vehicle v = single_stage_with({{2, " 0.00781250.00390625      60.0       0.0       0.1"},
-                                       {47, "     1.125     146.6"}});
+  // tests/fixtures/burnout_inclusive.dat: single_stage.dat with a table ending at 1.125 s on
+  // 146.6 lbf and dyadic steps (1/128, 1/256 s), so that TIME reaches 1.125 exactly (every half
+  // step is exact in binary). The deck is in the ctest listing1983_parity (docs/legacy.md §7).
+  const Vehicle v = deck_to_vehicle(read_deck(kFixtures + "burnout_inclusive.dat"));
   Vehicle lv = v;
   lv.listing.burnout_inclusive = true;
   const double tbo = 1.125, lbf = 4.4482216152605;
@@ -423,7 +422,7 @@ BOOST_AUTO_TEST_CASE(burnout_inclusive_thrusts_at_the_last_table_point) {
   BOOST_TEST(Propulsion(v).stage_at(0, tbo, tbo).thrust_N == 0.0);  // balsim: the right limit
   BOOST_TEST(Propulsion(lv).stage_at(0, std::nextafter(tbo, 2.0), std::nextafter(tbo, 2.0)).thrust_N == 0.0);
   const double change = effect_of(v, &ListingPhysics::burnout_inclusive);
-  BOOST_TEST_MESSAGE("burnout_inclusive on the edited single_stage.dat: worst summary change " << change);
+  BOOST_TEST_MESSAGE("burnout_inclusive on burnout_inclusive.dat: worst summary change " << change);
   BOOST_TEST(change > 0.0);
 }
 
