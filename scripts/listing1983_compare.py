@@ -3,7 +3,7 @@
 listing (validation/listing1983/balsim1983.f), quantity by quantity (docs/legacy.md §7).
 
 Usage: listing1983_compare.py LISTING_OUTPUT BALSIM_DIR DECK [--tol 1e-9] [--json FILE]
-       listing1983_compare.py --prepare DECK COPY
+       listing1983_compare.py --prepare DECK COPY [DECK COPY ...]
 
 LISTING_OUTPUT is the listing's printout with all six OUTPU tables (NCOUT = 6, imperial units)
 in E24.16; BALSIM_DIR the output directory of balsim (trajectory.csv, summary.json, or
@@ -247,9 +247,11 @@ def prepare(deck, out):
 def main(argv):
     args = argv[1:]
     if args and args[0] == "--prepare":
-        if len(args) != 3:
-            die("usage: listing1983_compare.py --prepare DECK COPY")
-        return prepare(args[1], args[2])
+        if len(args) < 3 or len(args) % 2 == 0:
+            die("usage: listing1983_compare.py --prepare DECK COPY [DECK COPY ...]")
+        for k in range(1, len(args), 2):
+            prepare(args[k], args[k + 1])
+        return 0
     tol, jpath = 1e-9, None
     if "--tol" in args:
         i = args.index("--tol"); tol = float(args[i + 1]); del args[i:i + 2]

@@ -44,3 +44,10 @@ BALSIM=$<TARGET_FILE:balsim> LISTING_EXE=${CMAKE_CURRENT_BINARY_DIR}/balsim1983 
 bash ${CMAKE_SOURCE_DIR}/scripts/listing1983.sh ${CMAKE_SOURCE_DIR}/tests/fixtures/$d.dat \
 ${CMAKE_CURRENT_BINARY_DIR}/listing1983/$d || exit 1; done")
 set_tests_properties(listing1983_parity PROPERTIES LABELS unit TIMEOUT 300)
+# INTPL's forward-only search hint (INIG) cannot change a printout when the thrust table starts
+# at 0 (docs/legacy.md §7): the listing with the hint reset before every call prints the same
+# bytes on every fixture deck; on thrust_late_start.dat (a table from 0.012 s, which the listing
+# accepts and balsim rejects) it must not — the check can see the hint act.
+add_test(NAME listing1983_intpl_hint
+         COMMAND bash -c "LISTING_EXE=${CMAKE_CURRENT_BINARY_DIR}/balsim1983 bash ${CMAKE_SOURCE_DIR}/scripts/listing1983.sh --hint $(for d in ${BALSIM_LISTING_DECKS}; do printf '%s ' ${CMAKE_SOURCE_DIR}/tests/fixtures/$d.dat; done) --differ ${CMAKE_SOURCE_DIR}/tests/fixtures/thrust_late_start.dat")
+set_tests_properties(listing1983_intpl_hint PROPERTIES LABELS unit TIMEOUT 120)
