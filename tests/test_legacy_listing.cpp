@@ -14,6 +14,7 @@
 #include <fstream>
 #include <map>
 #include <numbers>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -527,6 +528,43 @@ BOOST_AUTO_TEST_CASE(multi_motor_fsmot_carried_from_the_previous_block_pass) {
   const double r2 = v.stages[1].propellant_cg.r_m;
   BOOST_TEST(after_coast.mass.inertia_B(0, 0) - after_burn.mass.inertia_B(0, 0) == y[m2] * r2 * r2 / 3.0,
              tt::tolerance(1e-9));  // a difference of two sums that agree to ~1e-2
+}
+
+// `balsim import-deck` writes NALTA = 1's factors (environment.listing_density_factor,
+// listing_sound_factor): the converted vehicle file flown with physics listing1983 gives the
+// deck's numbers. Tolerance 1e-12: the file holds every number in its shortest round-trip form,
+// so the two runs should agree bit for bit; 1e-12 leaves room for nothing but round-off.
+BOOST_AUTO_TEST_CASE(nalta1_factors_survive_the_vehicle_file) {
+  const Vehicle deck = deck_to_vehicle(read_deck(kFixtures + "atmos_abs.dat"));
+  std::ostringstream out;
+  write_vehicle_yaml(deck, out);
+  const std::string text = out.str();
+  BOOST_TEST(text.find("listing_density_factor: ") != std::string::npos);
+  Vehicle from_deck = deck, from_file = parse_vehicle_yaml(text, "atmos_abs.yaml", "");
+  BOOST_TEST(from_file.atmosphere.listing_density_factor == deck.atmosphere.listing_density_factor);
+  BOOST_TEST(from_file.atmosphere.listing_sound_factor == deck.atmosphere.listing_sound_factor);
+  // The factors the file gave before: none (the deviation rows only).
+  Vehicle without = from_file;
+  without.atmosphere.listing_density_factor = without.atmosphere.listing_sound_factor = 0.0;
+  for (Vehicle* v : {&from_deck, &from_file, &without}) apply_listing1983(*v);
+  const Flown a = fly(from_deck), b = fly(from_file), c = fly(without);
+  BOOST_TEST(worst_summary_change(b.tot, a.tot) <= 1e-12);
+  for (std::size_t i = 0; i < a.y.size(); ++i)
+    BOOST_TEST(std::abs(b.y[i] - a.y[i]) <= 1e-12 * std::max(1.0, std::abs(a.y[i])), "state " << i);
+  const double lost = worst_summary_change(c.tot, a.tot);
+  BOOST_TEST_MESSAGE("atmos_abs.dat flown without NALTA = 1's factors: worst summary change " << lost);
+  BOOST_TEST(lost > 1e-3);  // measured 4.8e-2 (max q̄): what the file lost before it carried them
+  // Both or neither, each > 0.
+  const std::size_t at = text.find("  listing_sound_factor: ");
+  const std::string alone = text.substr(0, at) + text.substr(text.find('\n', at) + 1);
+  BOOST_CHECK_EXCEPTION(parse_vehicle_yaml(alone, "alone.yaml", ""), InputError, [](const InputError& e) {
+    return e.key().find("listing_density_factor") != std::string::npos;
+  });
+  std::string zero = text;
+  zero.replace(zero.find("listing_sound_factor: ") + 22, 1, "-");
+  BOOST_CHECK_EXCEPTION(parse_vehicle_yaml(zero, "zero.yaml", ""), InputError, [](const InputError& e) {
+    return e.key().find("listing_sound_factor") != std::string::npos;
+  });
 }
 
 // NALTA = 1: RHFCT, VSFCT from ATMOS at ALTO (tests/fixtures/atmos_abs.dat: 295 K, 2050 lb/ft²).

@@ -97,13 +97,27 @@ void read_launch(MapReader& top, LaunchSpec& l, EarthSpec& e) {
 
 void read_environment(MapReader& top, Vehicle& v) {
   auto m = top.map("environment", {"atmosphere", "atmosphere_deviations", "gravity", "g0_mps2",
-                                   "earth_radius_m", "wind", "wind_from", "earth", "earth_gravity", "j2"}, false);
+                                   "earth_radius_m", "wind", "wind_from", "earth", "earth_gravity", "j2",
+                                   "listing_density_factor", "listing_sound_factor"}, false);
   if (!m) return;
   v.atmosphere.model = static_cast<AtmosphereModel>(m->choice("atmosphere", {"us1976", "legacy1962"}, 0));
   for (const auto& r : m->rows("atmosphere_deviations", {"alt_m", "dT_pct", "dp_pct"}, 0)) {
     v.atmosphere.dev_alt_m.push_back(r[0]);
     v.atmosphere.dev_temperature_pct.push_back(r[1]);
     v.atmosphere.dev_pressure_pct.push_back(r[2]);
+  }
+  // A deck with NALTA = 1 (docs/vehicle-format.md): the listing's RHFCT and VSFCT, used only with
+  // physics: listing1983 (switch nalta1_factors); both or neither, each > 0.
+  const bool rho_f = m->has("listing_density_factor"), a_f = m->has("listing_sound_factor");
+  if (rho_f != a_f)
+    m->fail(rho_f ? "listing_density_factor" : "listing_sound_factor",
+            "given without its partner; expected both listing_density_factor and listing_sound_factor (NALTA = 1)");
+  const std::pair<const char*, double*> factors[] = {{"listing_density_factor", &v.atmosphere.listing_density_factor},
+                                                     {"listing_sound_factor", &v.atmosphere.listing_sound_factor}};
+  for (const auto& [key, out] : factors) {
+    if (!m->has(key)) continue;
+    *out = m->number(key, std::nullopt, "a factor [-]");
+    if (!(*out > 0.0)) m->fail(key, "got " + message_number(*out) + "; expected a factor > 0");
   }
   v.gravity.model = static_cast<GravityModel>(m->choice("gravity", {"inverse_square", "constant"}, 0));
   v.gravity.g0_mps2 = m->number("g0_mps2", v.gravity.g0_mps2, "an acceleration [m/s^2]");

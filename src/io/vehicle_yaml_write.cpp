@@ -144,6 +144,10 @@ void write_vehicle_yaml(const Vehicle& v, std::ostream& out, const std::string& 
   w.line(2, "atmosphere", v.atmosphere.model == AtmosphereModel::US1976 ? "us1976" : "legacy1962");
   w.rows(2, "atmosphere_deviations", {&v.atmosphere.dev_alt_m, &v.atmosphere.dev_temperature_pct,
                                       &v.atmosphere.dev_pressure_pct});
+  if (v.atmosphere.listing_density_factor > 0.0) {  // a NALTA = 1 deck: the listing's RHFCT, VSFCT
+    w.num(2, "listing_density_factor", v.atmosphere.listing_density_factor);
+    w.num(2, "listing_sound_factor", v.atmosphere.listing_sound_factor);
+  }
   w.line(2, "gravity", v.gravity.model == GravityModel::InverseSquare ? "inverse_square" : "constant");
   w.num(2, "g0_mps2", v.gravity.g0_mps2);
   w.num(2, "earth_radius_m", v.gravity.r_earth_m);
