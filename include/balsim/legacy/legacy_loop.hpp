@@ -20,7 +20,10 @@
 //     A negative SGUID (launch.rail_length_m < 0) constrains no pass: the listing's "no launcher".
 //   * with the listing switch wrap_phi (`physics: listing1983`) and an Euler-angle state,
 //     PHI = AMOD(PHI, 6.28318531) on every pass (label 4); with negative_propellant the block
-//     weighs the propellant state as it is, below zero too (legacy/listing_physics.hpp).
+//     weighs the propellant state as it is, below zero too (legacy/listing_physics.hpp);
+//     with multi_motor_simplifications the block carries FSMOT from block pass to block pass
+//     (FrozenBlock::fsmot_left) and the Initial, Sample and Final rows carry the block's terms
+//     (Record::held: OUTPU prints the last block pass's mass properties and thrust).
 //   * after each full step (255–259): q̄, Mach and ALT maxima; end of shot (240–241); output
 //     when TIME ≥ PTIME − 0.001·DELT, then PTIME += DELPT (250–251); the end appends a row (290).
 // Records: Initial (the t = 0 row), Sample (each output row), Event — "ignition:<stage>" and

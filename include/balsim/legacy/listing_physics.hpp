@@ -57,7 +57,9 @@ struct ListingPhysics {
   /// NMOT ≠ 1 — balsim's mirrored pair has I_yz = −Σ m y z ≠ 0 —, and
   /// `FSMOT = FLOAT(1+NMOT(I)/2)/FLOAT(NMOT(I))` recomputed only for burning stages: a stage
   /// that is not burning is summed with the FSMOT of the last stage that burned before it
-  /// (in this pass, in stage order, else in an earlier pass; at the start, the last stage's).
+  /// (in this pass, in stage order, else in an earlier pass; at the start, the last stage's):
+  /// the legacy loop carries it from block pass to block pass (Propulsion::listing_fsmot_pass),
+  /// the rhs of the other integrators approximates it from TIME (Propulsion::listing_fsmot).
   bool multi_motor_simplifications = false;
   /// NALTA = 1 (MAIN, statements 501–504, seed ~1310–1320): the single row is the absolute
   /// temperature and pressure at ALTO, applied as constant factors RHFCT = PRES(1)·TK/(PP·TMPR(1))
