@@ -14,6 +14,7 @@
 #include <fstream>
 #include <map>
 #include <numbers>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,7 @@
 #include "balsim/io/vehicle_yaml.hpp"
 #include "balsim/legacy/deck.hpp"
 #include "balsim/legacy/legacy_loop.hpp"
+#include "balsim/legacy/legacy_pass.hpp"
 #include "balsim/legacy/listing1983.hpp"
 #include "balsim/physics/aerodynamics.hpp"
 #include "balsim/physics/atmosphere.hpp"
@@ -410,11 +412,10 @@ BOOST_AUTO_TEST_CASE(intpl_bracket_tolerance_extrapolates_past_a_breakpoint) {
 
 // 304 is inclusive: at TIME = TIG + CTHRT·τ_last exactly the stage thrusts with the last value.
 BOOST_AUTO_TEST_CASE(burnout_inclusive_thrusts_at_the_last_table_point) {
-  // single_stage.dat with a table ending at 1.125 s on 146.6 lbf and dyadic steps (1/128,
-  // 1/256 s), so that TIME reaches 1.125 exactly (every half step is exact in binary). This
-  // edited deck is also at parity with the compiled listing (scripts/listing1983.sh: 7e-11).
-  const Vehicle v = single_stage_with({{2, " 0.00781250.00390625      60.0       0.0       0.1"},
-                                       {47, "     1.125     146.6"}});
+  // tests/fixtures/burnout_inclusive.dat: single_stage.dat with a table ending at 1.125 s on
+  // 146.6 lbf and dyadic steps (1/128, 1/256 s), so that TIME reaches 1.125 exactly (every half
+  // step is exact in binary). The deck is in the ctest listing1983_parity (docs/legacy.md §7).
+  const Vehicle v = deck_to_vehicle(read_deck(kFixtures + "burnout_inclusive.dat"));
   Vehicle lv = v;
   lv.listing.burnout_inclusive = true;
   const double tbo = 1.125, lbf = 4.4482216152605;
@@ -422,7 +423,7 @@ BOOST_AUTO_TEST_CASE(burnout_inclusive_thrusts_at_the_last_table_point) {
   BOOST_TEST(Propulsion(v).stage_at(0, tbo, tbo).thrust_N == 0.0);  // balsim: the right limit
   BOOST_TEST(Propulsion(lv).stage_at(0, std::nextafter(tbo, 2.0), std::nextafter(tbo, 2.0)).thrust_N == 0.0);
   const double change = effect_of(v, &ListingPhysics::burnout_inclusive);
-  BOOST_TEST_MESSAGE("burnout_inclusive on the edited single_stage.dat: worst summary change " << change);
+  BOOST_TEST_MESSAGE("burnout_inclusive on burnout_inclusive.dat: worst summary change " << change);
   BOOST_TEST(change > 0.0);
 }
 
@@ -487,6 +488,83 @@ BOOST_AUTO_TEST_CASE(multi_motor_simplifications) {
   const double change = effect_of(v, &ListingPhysics::multi_motor_simplifications);
   BOOST_TEST_MESSAGE("multi_motor_simplifications on multi_motor.dat: worst summary change " << change);
   BOOST_TEST(change > 0.0);
+}
+
+// FSMOT is a static of MAIN, set at 304 by a burning stage only: the value a block pass sums a
+// stage with is the one the previous block pass left, not one found from TIME. multi_motor.dat
+// coasts with DEL1 = 0.01 s before stage 3 (3 motors, FSMOT 2/3) ignites at 2.5 s: the block
+// passes are 2.499 (half step, nothing burning: FSMOT stays stage 1's 1) and 2.504 (stage 3 on).
+BOOST_AUTO_TEST_CASE(multi_motor_fsmot_carried_from_the_previous_block_pass) {
+  Vehicle v = deck_to_vehicle(read_deck(kFixtures + "multi_motor.dat"));
+  v.listing.multi_motor_simplifications = true;
+  const Propulsion prop(v);
+  const double third = 2.0 / 3.0;
+  std::array<double, 3> f{};
+  // Loop 500 leaves the last stage's value (NaN: no pass yet); stage 3 not burning at 0.1.
+  BOOST_TEST(prop.listing_fsmot_pass(0.1, std::nan(""), f) == 1.0);  // stage 1 burns: 1
+  BOOST_TEST(prop.listing_fsmot_pass(2.499, 1.0, f) == 1.0);         // nothing burns: kept
+  BOOST_TEST(prop.listing_fsmot_pass(2.499, third, f) == third);
+  BOOST_TEST(prop.listing_fsmot_pass(2.504, 1.0, f) == third);       // stage 3 sets it, last
+  BOOST_TEST((f == std::array<double, 3>{1.0, 1.0, third}));         // stages 1, 2: the carry
+  prop.listing_fsmot(2.504, f);  // the function of TIME: the latest burner before 2.504 is stage 3
+  BOOST_TEST((f == std::array<double, 3>{third, third, third}));
+  // The loop's block at 2.504 after the one at 2.499 sums stage 2's pair with 1: I_xx larger
+  // than a block that had seen stage 3 burn (after 2.503) by stage 2's P·r²·(1 − 2/3).
+  const SixDof sys(v);
+  std::vector<double> y = sys.initial_state();
+  const std::size_t m2 = sys.layout().m_prop + 1;
+  y[sys.layout().m_prop] = 0.0;  // stage 1 burnt out; stage 2 keeps what it has (a coast)
+  FrozenBlock after_coast, after_burn;
+  legacy_block(sys, 0.5, y, std::nan(""), after_coast);  // stage 1 burning: FSMOT = 1
+  BOOST_TEST(after_coast.fsmot_left == 1.0);
+  legacy_block(sys, 2.499, y, std::nan(""), after_coast);
+  legacy_block(sys, 2.504, y, std::nan(""), after_coast);
+  legacy_block(sys, 2.503, y, std::nan(""), after_burn);
+  legacy_block(sys, 2.504, y, std::nan(""), after_burn);
+  BOOST_TEST(after_coast.weighed_fsmot[1] == 1.0);
+  BOOST_TEST(after_burn.weighed_fsmot[1] == third);
+  BOOST_TEST(after_coast.fsmot_left == third);  // both leave stage 3's value for the next pass
+  BOOST_TEST(after_burn.fsmot_left == third);
+  const double r2 = v.stages[1].propellant_cg.r_m;
+  BOOST_TEST(after_coast.mass.inertia_B(0, 0) - after_burn.mass.inertia_B(0, 0) == y[m2] * r2 * r2 / 3.0,
+             tt::tolerance(1e-9));  // a difference of two sums that agree to ~1e-2
+}
+
+// `balsim import-deck` writes NALTA = 1's factors (environment.listing_density_factor,
+// listing_sound_factor): the converted vehicle file flown with physics listing1983 gives the
+// deck's numbers. Tolerance 1e-12: the file holds every number in its shortest round-trip form,
+// so the two runs should agree bit for bit; 1e-12 leaves room for nothing but round-off.
+BOOST_AUTO_TEST_CASE(nalta1_factors_survive_the_vehicle_file) {
+  const Vehicle deck = deck_to_vehicle(read_deck(kFixtures + "atmos_abs.dat"));
+  std::ostringstream out;
+  write_vehicle_yaml(deck, out);
+  const std::string text = out.str();
+  BOOST_TEST(text.find("listing_density_factor: ") != std::string::npos);
+  Vehicle from_deck = deck, from_file = parse_vehicle_yaml(text, "atmos_abs.yaml", "");
+  BOOST_TEST(from_file.atmosphere.listing_density_factor == deck.atmosphere.listing_density_factor);
+  BOOST_TEST(from_file.atmosphere.listing_sound_factor == deck.atmosphere.listing_sound_factor);
+  // The factors the file gave before: none (the deviation rows only).
+  Vehicle without = from_file;
+  without.atmosphere.listing_density_factor = without.atmosphere.listing_sound_factor = 0.0;
+  for (Vehicle* v : {&from_deck, &from_file, &without}) apply_listing1983(*v);
+  const Flown a = fly(from_deck), b = fly(from_file), c = fly(without);
+  BOOST_TEST(worst_summary_change(b.tot, a.tot) <= 1e-12);
+  for (std::size_t i = 0; i < a.y.size(); ++i)
+    BOOST_TEST(std::abs(b.y[i] - a.y[i]) <= 1e-12 * std::max(1.0, std::abs(a.y[i])), "state " << i);
+  const double lost = worst_summary_change(c.tot, a.tot);
+  BOOST_TEST_MESSAGE("atmos_abs.dat flown without NALTA = 1's factors: worst summary change " << lost);
+  BOOST_TEST(lost > 1e-3);  // measured 4.8e-2 (max q̄): what the file lost before it carried them
+  // Both or neither, each > 0.
+  const std::size_t at = text.find("  listing_sound_factor: ");
+  const std::string alone = text.substr(0, at) + text.substr(text.find('\n', at) + 1);
+  BOOST_CHECK_EXCEPTION(parse_vehicle_yaml(alone, "alone.yaml", ""), InputError, [](const InputError& e) {
+    return e.key().find("listing_density_factor") != std::string::npos;
+  });
+  std::string zero = text;
+  zero.replace(zero.find("listing_sound_factor: ") + 22, 1, "-");
+  BOOST_CHECK_EXCEPTION(parse_vehicle_yaml(zero, "zero.yaml", ""), InputError, [](const InputError& e) {
+    return e.key().find("listing_sound_factor") != std::string::npos;
+  });
 }
 
 // NALTA = 1: RHFCT, VSFCT from ATMOS at ALTO (tests/fixtures/atmos_abs.dat: 295 K, 2050 lb/ft²).
