@@ -262,3 +262,30 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(solver_failure_names_time_and_worst_components, S,
   // The component that grows without bound leads the weighted local errors.
   BOOST_TEST(r.message.find("largest weighted local errors: blowup") != std::string::npos);
 }
+
+BOOST_AUTO_TEST_CASE_TEMPLATE(root_evals_counts_every_call_of_the_event_functions, S, Steppers) {
+  // SolverStats::root_evals is the number of times the event functions were evaluated at one
+  // (t, y), by the stepper's own root finding and by the driver alike, over every restart.
+  // A bouncing ball restarts at each of its bounces and at two time events (silent
+  // breakpoints), so a count that a restart zeroes (ARKODE's, at the first ERKStepEvolve after
+  // ERKStepReset) would fall short. The probe counts the calls of g; no g_all, so no
+  // start-up consistency check adds calls of its own.
+  toys::Projectile sys;
+  sys.half_gravity_mode = -1;
+  Problem p = toys::bouncing_ball(sys, 10.0, 0.8, 6.0);
+  p.time_events.push_back({1.0, "", false, {}});
+  p.time_events.push_back({2.5, "", false, {}});
+  long calls = 0;
+  const auto g = p.state_events[0].g;
+  p.state_events[0].g = [&calls, g](double t, ConstVec y, const Branch& b) {
+    ++calls;
+    return g(t, y, b);
+  };
+  const auto r = integrate(p, S::settings(), {});
+  BOOST_TEST(r.status == Status::Ok);
+  // Bounces at 1.43, 3.71, 5.54 s (toys::bounce_times) plus the two breakpoints: restarts of
+  // the SUNDIALS steppers (RK4 brackets the roots in the driver and does not re-initialise).
+  if (S::settings().kind != IntegratorKind::Rk4) BOOST_REQUIRE(r.stats.restarts >= 5);
+  BOOST_TEST(calls > 0);
+  BOOST_TEST(r.stats.root_evals == calls);  // exact: a count, no tolerance
+}

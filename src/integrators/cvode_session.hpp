@@ -96,7 +96,8 @@ class Session {
   N_Vector dense() const noexcept { return dense_.get(); }
   Vec state() const noexcept { return Vec(N_VGetArrayPointer(y_.get()), static_cast<std::size_t>(n_)); }
 
-  /// Adds CVODE's counters to `st`. CVodeReInit zeroes the integrator's counters, but the
+  /// Adds CVODE's counters to `st` (the root-function calls are counted in the callback,
+  /// CallbackData::g_calls). CVodeReInit zeroes the integrator's counters, but the
   /// linear solver's are zeroed only by the next CVode call; so nothing is added unless
   /// CVode has evaluated the rhs since the last (re)initialisation (no double counting
   /// when two restarts follow each other at one time).
@@ -110,7 +111,6 @@ class Session {
     if (CVodeGetNumErrTestFails(m, &v) == CV_SUCCESS) st.error_test_failures += v;
     if (CVodeGetNumNonlinSolvIters(m, &v) == CV_SUCCESS) st.nonlinear_iterations += v;
     if (CVodeGetNumNonlinSolvConvFails(m, &v) == CV_SUCCESS) st.nonlinear_convergence_failures += v;
-    if (CVodeGetNumGEvals(m, &v) == CV_SUCCESS) st.root_evals += v;
   }
 
  private:

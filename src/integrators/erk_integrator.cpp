@@ -109,7 +109,7 @@ class ErkStepper final : public Stepper {
       // (tests/test_integrator_session.cpp).
       std::copy(y0.begin(), y0.end(), N_VGetArrayPointer(y_.get()));
       ck(ERKStepReInit(mem_.get(), sundials_rhs, t0, y_.get()), "ERKStepReInit");
-      base_ = {};  // ERKStepReInit zeroes the counters (the root-function count at the first step)
+      base_ = {};  // ERKStepReInit zeroes the counters
     } else {
       create(t0, y0);
     }
@@ -185,7 +185,7 @@ class ErkStepper final : public Stepper {
     stats_->steps += c.steps - base_.steps;
     stats_->rhs_evals += c.rhs - base_.rhs;
     stats_->error_test_failures += c.etf - base_.etf;
-    stats_->root_evals += c.g - base_.g;
+    cb_.take_root_calls(stats_->root_evals);  // not ERKStepGetNumGEvals (CallbackData::g_calls)
     base_ = c;
   }
   std::string local_error_report() override {
@@ -244,7 +244,7 @@ class ErkStepper final : public Stepper {
   }
 
   struct Counters {
-    long steps = 0, rhs = 0, etf = 0, g = 0;
+    long steps = 0, rhs = 0, etf = 0;
   };
   Counters counters() const {
     Counters c;
@@ -252,7 +252,6 @@ class ErkStepper final : public Stepper {
     if (ERKStepGetNumSteps(m, &c.steps) != ARK_SUCCESS) c.steps = 0;
     if (ERKStepGetNumRhsEvals(m, &c.rhs) != ARK_SUCCESS) c.rhs = 0;
     if (ERKStepGetNumErrTestFails(m, &c.etf) != ARK_SUCCESS) c.etf = 0;
-    if (ERKStepGetNumGEvals(m, &c.g) != ARK_SUCCESS) c.g = 0;
     return c;
   }
 

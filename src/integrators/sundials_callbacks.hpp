@@ -28,6 +28,12 @@ struct CallbackData {
   std::exception_ptr error;      ///< first exception thrown by a callback
   std::string message;           ///< last CVODE error message (for SolverError)
   ModelRangeGuard* guard = nullptr;  ///< the driver's: recoverable model errors of the run
+  /// The solver's calls of the root functions (sundials_roots) since the stepper last added
+  /// them to SolverStats::root_evals. Counted here, not read from CVodeGetNumGEvals /
+  /// ERKStepGetNumGEvals: ARKODE's count restarts from zero at the first ERKStepEvolve after
+  /// each ERKStepReset (measured on robot9: 5, 24, 3, 2 at successive resets), so a flight
+  /// with restarts reported only the calls since its last one (707 of 1,301).
+  long g_calls = 0;
 
   void attach(const Problem& p, const Branch& b, ModelRangeGuard& g) {
     sys = p.system;
@@ -35,6 +41,12 @@ struct CallbackData {
     n = p.y0.size();
     branch = &b;
     guard = &g;
+    g_calls = 0;
+  }
+  /// Moves the root-function calls counted so far into `root_evals`.
+  void take_root_calls(long& root_evals) noexcept {
+    root_evals += g_calls;
+    g_calls = 0;
   }
   /// Why a step failed: the solver's message and `local` (the largest weighted local errors).
   std::string failure_reason(const std::string& local) const {
@@ -69,6 +81,7 @@ static int sundials_rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
 static int sundials_roots(sunrealtype t, N_Vector y, sunrealtype* gout, void* user) {
   auto* cb = static_cast<CallbackData*>(user);
   if (cb->error) return -1;
+  ++cb->g_calls;
   try {
     const auto& p = *cb->problem;
     event_values(p, t, ConstVec(N_VGetArrayPointer(y), cb->n), *cb->branch,
