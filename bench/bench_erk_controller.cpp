@@ -7,9 +7,9 @@
 //       groups of the presets), against the reference flight (CVODE rtol = atol = 1e-13):
 //       CSV vehicle,config,rtol,impact_err_m,steps,rhs_evals,etf,cpu_ms (median of 5 flights
 //       without rows on one IntegratorSession)
-//   bench_erk_controller --one-flight=robot9 [--repeat=N] [--config=NAME] [--rtol=R]
+//   bench_erk_controller --one-flight=robot9 [--repeat=N] [--config=NAME] [--rtol=R] [--kinks]
 //       N flights of one configuration (default: the dispersion preset) without rows on one
-//       session, with the median CPU time per flight; for callgrind:  valgrind --tool=callgrind --toggle-collect='balsim::simulate*' …
+//       session, with the median CPU time per flight (--kinks: with the Mach-table kink events); for callgrind:  valgrind --tool=callgrind --toggle-collect='balsim::simulate*' …
 // Configurations: "default" (ARKODE 6.4's controller, Dormand–Prince 5(4)), one controller
 // setting changed at a time (ERKStepSetAdaptivityMethod, SetSafetyFactor, SetErrorBias,
 // SetMaxGrowth, SetMaxEFailGrowth), and other embedded tables with the default controller.
@@ -96,12 +96,14 @@ int main(int argc, char** argv) {
   std::string one, config = "default";
   int repeat = 1;
   double rtol = 0.0;
+  bool kinks = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a.rfind("--one-flight=", 0) == 0) one = a.substr(13);
     else if (a.rfind("--repeat=", 0) == 0) repeat = std::atoi(a.c_str() + 9);
     else if (a.rfind("--config=", 0) == 0) config = a.substr(9);
     else if (a.rfind("--rtol=", 0) == 0) rtol = std::atof(a.c_str() + 7);
+    else if (a == "--kinks") kinks = true;
     else names.push_back(a);
   }
   const std::vector<Config> all = configs();
@@ -114,6 +116,7 @@ int main(int argc, char** argv) {
     const SixDof sys(shipped_vehicle(one));
     RunOptions o = options(*c, rtol > 0.0 ? rtol : accuracy_preset("dispersion")->erk_rtol);
     o.record_rows = false;
+    o.kinks.mach = kinks;
     IntegratorSession session;
     FlightResult r;
     std::vector<double> ms;
