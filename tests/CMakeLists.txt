@@ -18,6 +18,10 @@ set_tests_properties(install PROPERTIES LABELS install TIMEOUT 300)
 if(BALSIM_HAVE_MPI AND TARGET test_montecarlo_cli)
   target_compile_definitions(test_montecarlo_cli PRIVATE BALSIM_HAVE_MPI)
 endif()
+# test_erk_tables reads ARKODE's Butcher tables itself.
+if(TARGET test_erk_tables)
+  target_link_libraries(test_erk_tables PRIVATE SUNDIALS::arkode)
+endif()
 # test_integrator_session interposes SUNDIALS constructors to count them: the libraries' calls
 # must resolve to the executable's definitions.
 if(TARGET test_integrator_session)

@@ -12,6 +12,7 @@
 #include "balsim/integrators/erk_integrator.hpp"
 
 #include <algorithm>
+#include <memory>
 #include <optional>
 #include <utility>
 
@@ -50,6 +51,41 @@ ARKODE_ERKTableID table_id(const std::string& name) {
   for (const auto& [n, id] : erk_tables())
     if (n == name) return id;
   return ARKODE_ERK_NONE;
+}
+
+/// SUNDIALS 6.4.1's ERKStep takes f at a table's last stage for f(t + h, y_new) — the next
+/// step's first stage and the Hermite interpolant's end slope — whenever that stage has c = 1,
+/// also when its row of A is not b, where the stage state is not y_new. Measured on
+/// y'' = −y with a fixed step (docs/integrators.md, "Verner 6(5)"): s − 1 rhs per step and
+/// Verner 6(5)'s step 2 exactly that of a first stage f(Y_s); nine of the fifteen tables
+/// (Heun–Euler, Sayfy–Aburub, Verner 6(5), Fehlberg 7(8) and the five ARK ERKs) have c_s = 1
+/// without being FSAL. Such a table goes to ARKODE with one stage appended: c = 1, its row of A = b, weight
+/// 0 — its state is y_new (up to the order of the sums), so ARKODE's reuse is right and a step
+/// costs the method's s rhs. Null for the tables ARKODE steps as they are.
+struct TableFree {
+  void operator()(ARKodeButcherTable b) const noexcept { ARKodeButcherTable_Free(b); }
+};
+using TableOwner = std::unique_ptr<ARKodeButcherTableMem, TableFree>;
+
+TableOwner fsal_safe_table(ARKODE_ERKTableID id) {
+  const TableOwner B(ARKodeButcherTable_LoadERK(id));
+  if (!B) return nullptr;
+  const int s = B->stages;
+  bool fsal = true;
+  for (int j = 0; j < s; ++j) fsal = fsal && B->A[s - 1][j] == B->b[j];
+  if (B->c[s - 1] != 1.0 || fsal) return nullptr;
+  const int n = s + 1;
+  std::vector<sunrealtype> A(static_cast<std::size_t>(n * n), 0.0), c(n, 0.0), b(n, 0.0), d(n, 0.0);
+  for (int i = 0; i < s; ++i) {
+    c[i] = B->c[i];
+    b[i] = B->b[i];
+    d[i] = B->d != nullptr ? B->d[i] : 0.0;
+    for (int j = 0; j < s; ++j) A[static_cast<std::size_t>(i * n + j)] = B->A[i][j];
+  }
+  c[s] = 1.0;
+  for (int j = 0; j < s; ++j) A[static_cast<std::size_t>(s * n + j)] = B->b[j];
+  return TableOwner(ARKodeButcherTable_Create(n, B->q, B->p, c.data(), A.data(), b.data(),
+                                              B->d != nullptr ? d.data() : nullptr));
 }
 
 }  // namespace
@@ -232,7 +268,10 @@ class ErkStepper final : public Stepper {
     const auto ck = [&](int flag, const char* call) { check(flag, call, t0, cb_.message, FlagFamily::Arkode); };
     ck(ERKStepSetErrHandlerFn(m, sundials_error_handler, &cb_), "ERKStepSetErrHandlerFn");
     ck(ERKStepSetUserData(m, &cb_), "ERKStepSetUserData");
-    ck(ERKStepSetTableNum(m, table_id(s_.table)), "ERKStepSetTableNum");
+    if (const TableOwner t = fsal_safe_table(table_id(s_.table)))
+      ck(ERKStepSetTable(m, t.get()), "ERKStepSetTable");  // copies the table
+    else
+      ck(ERKStepSetTableNum(m, table_id(s_.table)), "ERKStepSetTableNum");
     ck(ERKStepSetMaxNumSteps(m, s_.max_steps), "ERKStepSetMaxNumSteps");
     if (s_.h_init > 0.0) ck(ERKStepSetInitStep(m, s_.h_init), "ERKStepSetInitStep");
     if (s_.h_max > 0.0) ck(ERKStepSetMaxStep(m, s_.h_max), "ERKStepSetMaxStep");
