@@ -108,7 +108,9 @@ Vehicle robot9(double elevation_deg) {
 /// Every number a flight produces, compared bit for bit.
 /// `rhs_slack`: ERKStepReInit evaluates f at the start a few more times than a fresh
 /// ERKStepCreate (measured 2–3 per flight); those evaluations change no step (every other number
-/// is compared exactly), so only the rhs count may exceed the fresh one, by at most that.
+/// is compared exactly), so only the rhs count may exceed the fresh one, by at most that. So
+/// may the root-function count (SolverStats::root_evals counts every call ARKODE makes: the
+/// reused memory's first step evaluates g 2 more times on robot9), by the same slack.
 void require_same(const FlightResult& a, const FlightResult& b, long rhs_slack = 0) {
   BOOST_REQUIRE_MESSAGE(a.summary.status == "ok", a.summary.status << ": " << a.summary.message);
   BOOST_REQUIRE(a.integration.status == b.integration.status);
@@ -127,7 +129,8 @@ void require_same(const FlightResult& a, const FlightResult& b, long rhs_slack =
   BOOST_TEST(sa.rhs_evals >= sb.rhs_evals);
   BOOST_TEST(sa.rhs_evals <= sb.rhs_evals + rhs_slack);
   BOOST_REQUIRE_EQUAL(sa.error_test_failures, sb.error_test_failures);
-  BOOST_REQUIRE_EQUAL(sa.root_evals, sb.root_evals);
+  BOOST_TEST(sa.root_evals >= sb.root_evals);
+  BOOST_TEST(sa.root_evals <= sb.root_evals + rhs_slack);
   BOOST_REQUIRE_EQUAL(sa.restarts, sb.restarts);
 }
 
