@@ -10,6 +10,7 @@
 #include <cmath>
 #include <string>
 
+#include "balsim/balsim.hpp"
 #include "balsim/dynamics/six_dof.hpp"
 #include "balsim/integrators/accuracy.hpp"
 #include "balsim/io/vehicle_yaml.hpp"
@@ -84,4 +85,29 @@ BOOST_AUTO_TEST_CASE(presets_are_ordered_and_named) {
     BOOST_TEST(a.max_error_m < prev);  // each tighter than the one before
     prev = a.max_error_m;
   }
+}
+
+BOOST_AUTO_TEST_CASE(dispersion_preset_selects_cash_karp_unless_a_table_is_given) {
+  // docs/integrators.md, "The table at the 1-m level": Cash–Karp 5(4) is the cheapest ERK
+  // table at the dispersion level on every shipped vehicle, so the preset selects it; the
+  // other presets keep ErkSettings' default (Dormand–Prince, the cheapest at ≤ 1 mm), and an
+  // explicit --erk-table wins over any preset. (The claim test above flies the preset's table.)
+  const std::string cash_karp = "cash-karp-6-4-5";
+  BOOST_TEST(ErkSettings{}.table != cash_karp);  // else this test would prove nothing
+  for (const AccuracyPreset& a : accuracy_presets()) {
+    CvodeSettings c;
+    ErkSettings e;
+    apply_accuracy(a, c, e);
+    BOOST_TEST(e.table == (std::string(a.name) == "dispersion" ? cash_karp : ErkSettings{}.table), a.name);
+  }
+  const Vehicle v = load_vehicle_file(std::string(BALSIM_SOURCE_DIR) + "/vehicles/mk66.yaml").vehicle;
+  FlyOptions o;
+  o.integrator = "erk";
+  o.accuracy = "dispersion";
+  BOOST_TEST(run_options(o, v).erk.table == cash_karp);
+  o.erk_table = "dormand-prince-7-4-5";  // --erk-table over the preset
+  BOOST_TEST(run_options(o, v).erk.table == "dormand-prince-7-4-5");
+  o.erk_table.clear();
+  o.accuracy = "reference";
+  BOOST_TEST(run_options(o, v).erk.table == ErkSettings{}.table);
 }

@@ -72,7 +72,8 @@ void add_run_options(CLI::App& cmd, RunArgs& a) {
                  "rk4 (fixed step) | legacy (the 1983 main loop at DEL1/DEL2, docs/legacy.md); docs/integrators.md")
       ->check(CLI::IsMember({"cvode", "erk", "rk4", "legacy"}));
   cmd.add_option("--erk-table", a.erk_table,
-                 "erk: the embedded Runge-Kutta table (default " + ErkSettings{}.table + "; docs/integrators.md)")
+                 "erk: the embedded Runge-Kutta table (default " + ErkSettings{}.table +
+                     "; cash-karp-6-4-5 with --accuracy dispersion; docs/integrators.md)")
       ->check(CLI::IsMember(erk_table_names()));
   cmd.add_option("--method", a.method, "CVODE method: adams (fixed-point, default) | bdf (dense linear solver)")
       ->check(CLI::IsMember({"adams", "bdf"}));

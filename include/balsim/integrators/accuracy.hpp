@@ -3,7 +3,8 @@
 // shipped vehicles robot9, mk66 and crv7_bats against CVODE at rtol = atol = 1e-13:
 //
 //   name        claim (every shipped vehicle)              cvode                     erk
-//   dispersion  impact-point error <= 1 m                   rtol 1e-6, atol groups    rtol 1e-5, atol groups
+//   dispersion  impact-point error <= 1 m                   rtol 1e-6, atol groups    rtol 1e-5, atol groups,
+//                                                                                     Cash–Karp 5(4)
 //   reference   position error <= 1 mm along the flight     rtol 1e-10, atol 1e-8     rtol 1e-9, atol groups
 //               (cvode: exactly the defaults of CvodeSettings)
 //   extreme     position error <= 0.05 mm along the flight  rtol 1e-11, atol groups   rtol 1e-11, atol groups
@@ -34,6 +35,9 @@ struct AccuracyPreset {
   AbsTolGroups cvode_atol;
   double erk_rtol;
   AbsTolGroups erk_atol;
+  /// The ERK table the preset selects ("": ErkSettings' default, Dormand–Prince 5(4)). An
+  /// explicit table (`--erk-table`, ErkSettings::table set after apply_accuracy) wins.
+  const char* erk_table = "";
 };
 
 std::span<const AccuracyPreset> accuracy_presets();
@@ -41,7 +45,8 @@ std::span<const AccuracyPreset> accuracy_presets();
 const AccuracyPreset* accuracy_preset(std::string_view name);
 /// "dispersion | reference | extreme".
 std::string accuracy_names();
-/// Sets rtol and the atol groups of both adaptive integrators from the preset.
+/// Sets rtol and the atol groups of both adaptive integrators from the preset, and ERK's table
+/// when the preset names one (dispersion: Cash–Karp 5(4), docs/integrators.md).
 void apply_accuracy(const AccuracyPreset& a, CvodeSettings& cvode, ErkSettings& erk);
 
 }  // namespace balsim
