@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "balsim/dynamics/inertia_solve.hpp"
 #include "balsim/error.hpp"
 
 namespace balsim {
@@ -281,7 +282,7 @@ void SixDof::evaluate_impl(double t, ConstVec y, const Branch& branch, FlightPoi
     case Formulation::General: {
       vdot = F_F / m - w_F.cross(v_F);                                       // (2.3,16)
       const Vec3 rhs_w = M_F - Id * w_F - w_F.cross(I * w_F);               // (2.3,15)/(2.3,17)
-      wdot = I.inverse() * rhs_w;
+      wdot = inverse_times(I, rhs_w);                                       // = I.inverse() * rhs_w, bit for bit
       break;
     }
     case Formulation::Axisymmetric: {
