@@ -6,13 +6,15 @@
 // determinant (c00·m00 + c10·m10) + c20·m20, one division 1/det, the inverse's entries
 // (I⁻¹)_ij = c_ji·(1/det); then the product's rows 0 and 1 as one packet, (x_i0·b0 + x_i1·b1) +
 // x_i2·b2, and row 2 by Eigen's unrolled scalar reduction, x_20·b0 + (x_21·b1 + x_22·b2)), in the
-// same order, so the result is the same bit for bit (-ffp-contract=off: no fused multiply-adds). What
-// it leaves out is the 3×3 temporary that Eigen stores and then reloads as packets (a 16-byte
-// load across two 8-byte stores cannot be forwarded from the store buffer and waits for the
-// stores to commit): measured on robot9's rhs, removing the whole solve saves ≈ 12 % of the time,
-// far more than its ≈ 60 instructions (docs/performance.md §1f).
-// tests/test_rhs_kernels.cpp compares it with Eigen's form with == over random and
-// ill-conditioned matrices and over robot9's mass properties.
+// same order, so the result is the same bit for bit in the project's build (-ffp-contract=off: no
+// fused multiply-adds; generic x86-64, i.e. SSE2 packets of two doubles — a build with wider
+// packets may order Eigen's sums differently, and the test would say so).
+// What it leaves out is the 3×3 temporary that Eigen stores entry by entry and reads back as
+// packets: measured, that saves 8 % of robot9's rhs time for 15 fewer instructions, while the
+// solve's arithmetic itself (precomputing I⁻¹ in coast) saves nothing (docs/performance.md §1f;
+// probably a 16-byte load that spans two 8-byte stores waiting for them to commit).
+// tests/test_inertia_solve.cpp compares it with Eigen's form with == over random, ill-conditioned,
+// singular and special matrices and over robot9's inertia tensors.
 #pragma once
 
 #include "balsim/physics/frames.hpp"
