@@ -142,7 +142,10 @@ void SixDof::project(Vec y) const {
 }
 
 void SixDof::rhs(double t, ConstVec y, Vec ydot, const Branch& branch) const {
-  FlightPoint fp;
+  // Eigen members uninitialised: evaluate_impl writes every member that it or finite_terms reads
+  // (not fp.euler, fp.accel_I, fp.rail_s_m, nor on the flat Earth fp.earth's gravity and axes,
+  // which nothing here reads).
+  FlightPoint fp(no_init);
   evaluate_impl(t, y, branch, fp, ydot, nullptr, /*rhs_only=*/true);
   if (!finite_terms(fp, ydot)) require_finite(fp, ydot);
 }

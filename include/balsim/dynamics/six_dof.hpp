@@ -53,6 +53,12 @@ inline constexpr std::size_t kMaxStages = 10;
 
 /// Everything known about one flight point. SI units; frames in the names.
 struct FlightPoint {
+  FlightPoint() = default;
+  /// SixDof::rhs()'s point: every Eigen member, here and in the models' results, left
+  /// uninitialised (physics/no_init.hpp); rhs() writes each member before it reads it.
+  explicit FlightPoint(NoInit)
+      : r_I(), earth(no_init), v_I(), v_B(), w_B(), L_BI(), airspeed_B(), wind_I(), aero(no_init),
+        thrust(no_init), mass(no_init), force_B(), moment_B(), accel_I() {}
   double t = 0.0;
   LaunchMode mode = LaunchMode::Free;
   Vec3 r_I = Vec3::Zero();          ///< cg position, F_I [m]

@@ -33,6 +33,7 @@
 
 #include "balsim/model/vehicle.hpp"
 #include "balsim/physics/frames.hpp"
+#include "balsim/physics/no_init.hpp"
 
 namespace balsim {
 
@@ -52,6 +53,8 @@ struct AeroInput {
 };
 
 struct AeroOutput {
+  AeroOutput() = default;
+  explicit AeroOutput(NoInit) : force_B(), moment_B() {}  ///< Eigen members uninitialised (no_init.hpp)
   double V = 0.0, mach = 0.0, qbar = 0.0;   ///< [m/s], [-], [Pa]
   double alpha = 0.0, beta = 0.0;           ///< [rad]
   double cd = 0.0, cn_alpha = 0.0, cn_beta = 0.0, xcp_m = 0.0;  ///< values used (factors applied)

@@ -25,11 +25,14 @@
 #pragma once
 
 #include "balsim/physics/frames.hpp"
+#include "balsim/physics/no_init.hpp"
 
 namespace balsim {
 
 /// What the Earth model says at one point of F_I.
 struct EarthPoint {
+  EarthPoint() = default;
+  explicit EarthPoint(NoInit) : gravity_I(), L_IN() {}  ///< Eigen members uninitialised (no_init.hpp)
   double altitude_m = 0.0;        ///< above the reference surface (sea level / ellipsoid) [m]
   double height_m = 0.0;          ///< above the launch point's reference height [m]
   Vec3 gravity_I = Vec3::Zero();  ///< gravity (rotating Earth: incl. centrifugal), F_I [m/s²]

@@ -49,10 +49,14 @@
 #include <Eigen/Core>
 
 #include "balsim/model/vehicle.hpp"
+#include "balsim/physics/no_init.hpp"
 
 namespace balsim {
 
 struct MassProperties {
+  MassProperties() = default;
+  /// Eigen members uninitialised (no_init.hpp)
+  explicit MassProperties(NoInit) : cg_R(), cg_dot_R(), inertia_B(), inertia_dot_B() {}
   double mass_kg = 0.0;
   double mass_dot_kgps = 0.0;                          ///< ≤ 0 while burning
   Eigen::Vector3d cg_R = Eigen::Vector3d::Zero();      ///< centre of mass in F_R [m]

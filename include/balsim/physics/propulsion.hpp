@@ -41,6 +41,8 @@
 #include <cstddef>
 #include <span>
 #include <string>
+
+#include "balsim/physics/no_init.hpp"
 #include <vector>
 
 #include <Eigen/Core>
@@ -58,6 +60,8 @@ struct StageState {
 };
 
 struct ThrustOutput {
+  ThrustOutput() = default;
+  explicit ThrustOutput(NoInit) : force_B(), moment_B() {}  ///< Eigen members uninitialised (no_init.hpp)
   Eigen::Vector3d force_B = Eigen::Vector3d::Zero();   ///< (X_T, Y_T, Z_T) (A2,4) [N]
   Eigen::Vector3d moment_B = Eigen::Vector3d::Zero();  ///< (L_T, M_T, N_T) about the cg (2.6,1) [N·m]
   double thrust_N = 0.0;     ///< Σ |T| over burning motors [N]
