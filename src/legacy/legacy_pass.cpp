@@ -2,8 +2,9 @@
 #include "balsim/legacy/legacy_pass.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
-#include <cstring>
+#include <cstdint>
 #include <stdexcept>
 
 namespace balsim {
@@ -12,7 +13,9 @@ namespace {
 
 /// Bitwise equality of the first n entries (+0 and −0 differ; a NaN equals itself).
 bool same_bits(const std::array<double, kMaxStages>& a, const std::array<double, kMaxStages>& b, std::size_t n) {
-  return std::memcmp(a.data(), b.data(), n * sizeof(double)) == 0;
+  for (std::size_t i = 0; i < n; ++i)  // memcmp's test, inline (a library call per array cost more than the test)
+    if (std::bit_cast<std::uint64_t>(a[i]) != std::bit_cast<std::uint64_t>(b[i])) return false;
+  return true;
 }
 
 }  // namespace
@@ -36,10 +39,16 @@ void legacy_block(const SixDof& sys, double t, ConstVec y, double t_branch, Froz
   const bool negative = v.listing.negative_propellant;
   std::array<double, kMaxStages> mp{}, flow{};
   for (std::size_t i = 0; i < ns; ++i) mp[i] = negative ? y[S.m_prop + i] : std::max(0.0, y[S.m_prop + i]);
-  for (std::size_t i = 0; i < ns; ++i) flow[i] = prop.stage_at(i, tb, t).flow_kgps;
+  bool burning = false;  // any stage's table read on this branch (Propulsion::stage_at().burning)
+  for (std::size_t i = 0; i < ns; ++i) {
+    const StageState st = prop.stage_at(i, tb, t);
+    flow[i] = st.flow_kgps;
+    burning = burning || st.burning;
+  }
   std::array<double, kMaxStages> fsmot{};  // listing switch multi_motor_simplifications
   const std::size_t nf = v.listing.multi_motor_simplifications ? ns : 0;
-  if (nf != 0) prop.listing_fsmot(t, std::span<double>(fsmot.data(), nf));
+  // FSMOT is carried from the previous block pass (b.fsmot_left), not found from TIME.
+  if (nf != 0) b.fsmot_left = prop.listing_fsmot_pass(t, b.fsmot_left, std::span<double>(fsmot.data(), nf));
   const bool same = b.weighed && same_bits(mp, b.weighed_propellant_kg, ns) &&
                     same_bits(flow, b.weighed_flow_kgps, ns) && same_bits(fsmot, b.weighed_fsmot, nf);
   b.weighed_propellant_kg = mp;
@@ -52,8 +61,10 @@ void legacy_block(const SixDof& sys, double t, ConstVec y, double t_branch, Froz
                               std::span<const double>(fsmot.data(), nf));
     b.weighed = true;
   }
+  // With no stage burning (the same table_thrust test as stage_at's), Propulsion::evaluate gives
+  // ThrustOutput{} and leaves every flow at +0 — the values already here: the coast skips it.
   b.thrust = ThrustOutput{};
-  prop.evaluate(tb, t, b.mass.cg_R, b.thrust, std::span<double>(b.flow_kgps.data(), ns));
+  if (burning) prop.evaluate(tb, t, b.mass.cg_R, b.thrust, std::span<double>(b.flow_kgps.data(), ns));
   b.on = {};
   b.motor_on = false;
   b.plume_drag = 1.0;
