@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "balsim/dynamics/inertia_solve.hpp"
 #include "balsim/error.hpp"
 
 namespace balsim {
@@ -141,7 +142,10 @@ void SixDof::project(Vec y) const {
 }
 
 void SixDof::rhs(double t, ConstVec y, Vec ydot, const Branch& branch) const {
-  FlightPoint fp;
+  // Eigen members uninitialised: evaluate_impl writes every member that it or finite_terms reads
+  // (not fp.euler, fp.accel_I, fp.rail_s_m, nor on the flat Earth fp.earth's gravity and axes,
+  // which nothing here reads).
+  FlightPoint fp(no_init);
   evaluate_impl(t, y, branch, fp, ydot, nullptr, /*rhs_only=*/true);
   if (!finite_terms(fp, ydot)) require_finite(fp, ydot);
 }
@@ -281,7 +285,7 @@ void SixDof::evaluate_impl(double t, ConstVec y, const Branch& branch, FlightPoi
     case Formulation::General: {
       vdot = F_F / m - w_F.cross(v_F);                                       // (2.3,16)
       const Vec3 rhs_w = M_F - Id * w_F - w_F.cross(I * w_F);               // (2.3,15)/(2.3,17)
-      wdot = I.inverse() * rhs_w;
+      wdot = inverse_times(I, rhs_w);                                       // = I.inverse() * rhs_w, bit for bit
       break;
     }
     case Formulation::Axisymmetric: {
