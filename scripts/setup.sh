@@ -12,6 +12,7 @@ PKGS=(build-essential cmake pkg-config
       librandom123-dev libopenmpi-dev openmpi-bin
       python3-dev pybind11-dev python3-pytest
       gfortran                         # the 1983 listing compiled (scripts/listing1983.sh, ctest listing1983_parity)
+      valgrind                         # ctest memcheck_flights (no read of uninitialised memory in a flight)
       clang libclang-rt-14-dev lld)   # sanitizer + libFuzzer build (scripts/sanitize-and-fuzz.sh)
 
 missing=()

@@ -34,6 +34,22 @@ if(EXISTS /usr/bin/python3)
   set_tests_properties(kml PROPERTIES LABELS cli TIMEOUT 120
     ENVIRONMENT "BALSIM_BINARY=$<TARGET_FILE:balsim>;BALSIM_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
 endif()
+# Whole flights under Valgrind's memcheck: the rhs builds its flight point without zeroing it
+# (physics/no_init.hpp), so every member it reads must have been written first — memcheck
+# reports any conditional jump or output that depends on an uninitialised byte, and exits 9.
+# One flight per integrator path (CVODE, ERK, RK4, the legacy loop; ≈ 3 s each under memcheck).
+# valgrind is in scripts/setup.sh's package list, so CI always has it.
+find_program(BALSIM_VALGRIND valgrind)
+if(BALSIM_VALGRIND)
+  add_test(NAME memcheck_flights
+           COMMAND bash -c "set -e; d=$(mktemp -d); trap 'rm -rf $d' EXIT; \
+for a in 'vehicles/robot9.yaml --accuracy dispersion' 'vehicles/crv7_bats.yaml --integrator erk' \
+'vehicles/mk66.yaml --integrator rk4' 'tests/fixtures/two_stage.dat --integrator legacy'; do \
+echo \"== $a\"; ${BALSIM_VALGRIND} --tool=memcheck --error-exitcode=9 --track-origins=yes -q \
+$<TARGET_FILE:balsim> run $a --output-dir $d/out -q; done"
+           WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(memcheck_flights PROPERTIES LABELS unit TIMEOUT 300)
+endif()
 # The 1983 listing compiled with gfortran (validation/listing1983/balsim1983.f) against
 # `balsim run DECK --integrator legacy --physics listing1983`: every summary quantity and every
 # comparable trajectory column within 1e-9 relative (scripts/listing1983.sh, docs/legacy.md §7).
