@@ -114,7 +114,6 @@ studies::DispersionSpec parse_dispersions(const std::string& text, const std::st
   studies::DispersionSpec spec;
   spec.source = source_name;
   spec.fingerprint = YAML::Dump(top.value("dispersions"));
-  Vehicle scratch = nominal;
 
   if (ds->has("parameters")) {
     const YAML::Node list = ds->value("parameters");
@@ -128,12 +127,13 @@ studies::DispersionSpec parse_dispersions(const std::string& text, const std::st
       par.line = mk.line + 1;
       par.column = mk.column + 1;
       std::string why;
-      if (!studies::resolve_parameter(scratch, par.path, &why)) m.fail("path", "'" + par.path + "': " + why);
+      par.access = studies::compile_parameter(nominal, par.path, &why);  // once per study
+      if (!par.access) m.fail("path", "'" + par.path + "': " + why);
       for (const auto& q : spec.parameters)
         if (q.path == par.path) m.fail("path", "'" + par.path + "' dispersed twice; expected each path once");
       par.apply = static_cast<studies::Apply>(m.choice("apply", {"offset", "relative", "absolute"}, 0));
       par.dist = read_distribution(m);
-      par.nominal = studies::get_parameter(nominal, par.path);
+      par.nominal = par.access->get(nominal);
       if (par.apply == studies::Apply::Relative && par.nominal == 0.0)
         m.fail("apply", "relative to a nominal value of 0 disperses nothing; expected apply: offset");
       spec.parameters.push_back(std::move(par));

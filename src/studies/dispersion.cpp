@@ -70,20 +70,28 @@ std::size_t wind_levels(const DispersionSpec& s, const Vehicle& v) {
   return s.wind.level_sigma_mps > 0.0 ? v.wind.alt_m.size() : 0;
 }
 
-/// Thrust table of `t` cut at table time τ_c = f·τ_last (thrust interpolated at τ_c).
-Table cut_table(const Table& t, double f) {
+/// Thrust table `t` cut, in place, at table time τ_c = f·τ_last (thrust interpolated at τ_c): the
+/// points before τ_c and the point at τ_c, within the storage the table has.
+void cut_table(Table& t, double f) {
   const double tc = f * t.x.back();
-  Table out;
-  for (std::size_t k = 0; k < t.x.size() && t.x[k] < tc; ++k) {
-    out.x.push_back(t.x[k]);
-    out.y.push_back(t.y[k]);
-  }
   const auto hi = std::upper_bound(t.x.begin(), t.x.end(), tc) - t.x.begin();
   const std::size_t j = std::clamp<std::size_t>(static_cast<std::size_t>(hi), 1, t.x.size() - 1);
   const double w = (tc - t.x[j - 1]) / (t.x[j] - t.x[j - 1]);
-  out.x.push_back(tc);
-  out.y.push_back(t.y[j - 1] + w * (t.y[j] - t.y[j - 1]));
-  return out;
+  const double yc = t.y[j - 1] + w * (t.y[j] - t.y[j - 1]);
+  const auto keep = static_cast<std::size_t>(std::lower_bound(t.x.begin(), t.x.end(), tc) - t.x.begin());
+  t.x.resize(keep);
+  t.y.resize(keep);
+  t.x.push_back(tc);
+  t.y.push_back(yc);
+}
+
+/// The parameter's accessor: compiled once per study by parse_dispersions, else here.
+ParamAccessor accessor(const Parameter& p, const Vehicle& v) {
+  if (p.access) return *p.access;
+  std::string why;
+  const auto a = compile_parameter(v, p.path, &why);
+  if (!a) throw InputError(p.path, why);
+  return *a;
 }
 
 }  // namespace
@@ -142,15 +150,14 @@ std::vector<std::string> draw_columns(const DispersionSpec& s, const Vehicle& v)
   return c;
 }
 
-Draw draw_sample(const DispersionSpec& s, const Vehicle& v, std::uint64_t seed, std::uint64_t i) {
-  Draw d;
-  Vehicle scratch = v;
+void draw_sample(const DispersionSpec& s, const Vehicle& v, std::uint64_t seed, std::uint64_t i, Draw& d) {
+  d.values.clear();  // keeps the capacity
   for (std::size_t j = 0; j < s.parameters.size(); ++j) {
     const Parameter& p = s.parameters[j];
     Stream st(seed, i, static_cast<std::uint32_t>(j));
-    const auto ref = resolve_parameter(scratch, p.path);
-    const double x = applied(p, *ref->field, ref->angle, draw(p.dist, st));
-    d.values.push_back(ref->angle ? x * kDeg : x);  // file units; apply_draw uses the exact x
+    const ParamAccessor a = accessor(p, v);
+    const double x = applied(p, a.field(v), a.angle, draw(p.dist, st));
+    d.values.push_back(a.angle ? x * kDeg : x);  // file units; apply_draw uses the exact x
   }
   const auto optional_draw = [&](const std::optional<Distribution>& dist, std::uint32_t stream) {
     if (!dist) return;
@@ -181,12 +188,17 @@ Draw draw_sample(const DispersionSpec& s, const Vehicle& v, std::uint64_t seed, 
     d.values.push_back(no_ign ? 1.0 : 0.0);
     d.values.push_back(!no_ign && u1 < f.early_burnout_probability ? u2 : 1.0);
   }
+}
+
+Draw draw_sample(const DispersionSpec& s, const Vehicle& v, std::uint64_t seed, std::uint64_t i) {
+  Draw d;
+  draw_sample(s, v, seed, i, d);
   return d;
 }
 
 Draw nominal_draw(const DispersionSpec& s, const Vehicle& v) {
   Draw d;
-  for (const auto& p : s.parameters) d.values.push_back(get_parameter(v, p.path));
+  for (const auto& p : s.parameters) d.values.push_back(accessor(p, v).get(v));
   if (s.wind.scale) d.values.push_back(1.0);
   if (s.wind.rotation_deg) d.values.push_back(0.0);
   for (std::size_t k = 0; k < 2 * wind_levels(s, v); ++k) d.values.push_back(0.0);
@@ -199,15 +211,28 @@ Draw nominal_draw(const DispersionSpec& s, const Vehicle& v) {
   return d;
 }
 
-Vehicle apply_draw(const DispersionSpec& s, const Vehicle& nominal, const Draw& d) {
-  Vehicle v = nominal;
+void apply_draw(const DispersionSpec& s, const Vehicle& nominal, const Draw& d, Vehicle& v,
+                std::vector<MotorType>& spare_motors) {
+  // Restore what an earlier draw changed; copy-assignment keeps every array's storage.
+  while (v.motor_types.size() > nominal.motor_types.size()) {  // earlier burnouts' motor types
+    spare_motors.push_back(std::move(v.motor_types.back()));
+    v.motor_types.pop_back();
+  }
+  for (const auto& f : s.failures) {
+    v.stages[f.stage].failed = nominal.stages[f.stage].failed;
+    v.stages[f.stage].motor_type = nominal.stages[f.stage].motor_type;
+  }
+  if (s.wind.active()) v.wind = nominal.wind;
+  if (s.atmosphere.temperature_pct || s.atmosphere.pressure_pct) v.atmosphere = nominal.atmosphere;
   std::size_t c = 0;
   for (const auto& p : s.parameters) {
-    const auto ref = resolve_parameter(v, p.path);
+    const ParamAccessor a = accessor(p, nominal);
+    double& field = a.field(v);
+    field = a.field(nominal);
     const double x = d.values[c++];
     // Recompute the exact Vehicle-unit value where the draw is not the nominal itself, so that
     // a degree value written with 17 digits maps back to the same radians (deg_to_rad).
-    if (x != get_parameter(nominal, p.path)) *ref->field = ref->angle ? deg_to_rad(x) : x;
+    if (x != a.get(nominal)) field = a.angle ? deg_to_rad(x) : x;
   }
   WindSpec& w = v.wind;
   const double scale = s.wind.scale ? d.values[c++] : 1.0;
@@ -246,15 +271,37 @@ Vehicle apply_draw(const DispersionSpec& s, const Vehicle& nominal, const Draw& 
     if (no_ign || frac <= 0.0) {  // a burn of 0 % is no thrust at all: the same as not igniting
       st.failed = true;
     } else if (frac < 1.0) {  // a private copy of the motor type, its thrust table cut at f·τ_last
-      MotorType m = v.motor_types[st.motor_type];
-      m.name += " (burnout at " + std::to_string(frac) + ")";
-      m.thrust = cut_table(m.thrust, frac);
+      MotorType m;
+      if (!spare_motors.empty()) {  // an earlier sample's: its storage is reused
+        m = std::move(spare_motors.back());
+        spare_motors.pop_back();
+      }
+      m = v.motor_types[st.motor_type];
+      m.name.append(" (burnout at ").append(std::to_string(frac)).append(")");
+      cut_table(m.thrust, frac);
       v.motor_types.push_back(std::move(m));
       st.motor_type = static_cast<int>(v.motor_types.size() - 1);
     }
   }
   validate(v);
+}
+
+Vehicle apply_draw(const DispersionSpec& s, const Vehicle& nominal, const Draw& d) {
+  Vehicle v = nominal;
+  std::vector<MotorType> spare;
+  apply_draw(s, nominal, d, v, spare);
   return v;
+}
+
+SampleWorkspace::SampleWorkspace(const DispersionSpec& s, const Vehicle& nominal) : vehicle(nominal) {
+  // Room for one burnout motor type per failure entry, so that neither list ever grows again.
+  vehicle.motor_types.reserve(nominal.motor_types.size() + s.failures.size());
+  spare_motors.reserve(s.failures.size());
+}
+
+const Vehicle& SampleWorkspace::apply(const DispersionSpec& s, const Vehicle& nominal) {
+  apply_draw(s, nominal, draw, vehicle, spare_motors);
+  return vehicle;
 }
 
 bool breaks_symmetry(const DispersionSpec& s) {

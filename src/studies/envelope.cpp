@@ -57,8 +57,8 @@ int envelope_flights(const Vehicle& nominal, const EnvelopeOptions& o) {
 
 Envelope find_envelope(const Vehicle& nominal, const FlightEngine& engine, const EnvelopeOptions& o) {
   Envelope env;
+  Vehicle v = nominal;  // every search flight's vehicle: the nominal at another launch angle
   const auto fly_at = [&](double el_deg, double az_deg) {
-    Vehicle v = nominal;
     v.launch.theta0_rad = deg_to_rad(el_deg);
     v.launch.psi0_rad = deg_to_rad(az_deg);
     Outcome out = engine.fly(v);
@@ -91,9 +91,11 @@ Envelope find_envelope(const Vehicle& nominal, const FlightEngine& engine, const
   // Every failure mode alone, at the nominal launch.
   DispersionSpec spec;
   for (std::size_t i = 0; i < nominal.stages.size(); ++i) spec.failures.push_back({i, 0.0, 0.0});
+  SampleWorkspace ws(spec, nominal);
   for (std::size_t i = 0; i < nominal.stages.size(); ++i) {
     for (int mode = -1; mode < 4; ++mode) {
-      Draw d = nominal_draw(spec, nominal);
+      Draw& d = ws.draw;
+      d = nominal_draw(spec, nominal);
       const std::string key = indexed_key("stages", i) + " (" + nominal.stages[i].name + ")";
       std::string name;
       if (mode < 0) {
@@ -105,7 +107,7 @@ Envelope find_envelope(const Vehicle& nominal, const FlightEngine& engine, const
       }
       EnvelopeCase c{name, env.nominal.elevation_deg, env.nominal.azimuth_deg, {}};
       try {
-        c.outcome = engine.fly(apply_draw(spec, nominal, d));
+        c.outcome = engine.fly(ws.apply(spec, nominal));
       } catch (const InputError& e) {
         c.outcome.status = "invalid";
         c.outcome.reason = e.what();

@@ -68,10 +68,11 @@ LinearStudy linear_study(const Study& s, const FlightEngine& engine) {
   std::vector<double> mean, sigma;
   moments(s, mean, sigma);
   const std::vector<std::string> names = draw_columns(s.spec, s.nominal);
+  SampleWorkspace ws(s.spec, s.nominal);
   const auto fly = [&](const std::vector<double>& q) {
-    Draw d{q};
+    ws.draw.values = q;  // copy-assignment: the draw's storage is reused
     try {
-      return engine.fly(apply_draw(s.spec, s.nominal, d));
+      return engine.fly(ws.apply(s.spec, s.nominal));
     } catch (const InputError& e) {
       Outcome o;
       o.status = "invalid";

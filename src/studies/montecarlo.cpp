@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <atomic>
+#include <charconv>
 #include <condition_variable>
 #include <cstdlib>
 #include <deque>
@@ -21,19 +22,16 @@ namespace balsim::studies {
 
 namespace {
 
-std::string csv_quote(const std::string& s) {
-  std::string q = "\"";
+/// Appends `s` as the inside of a quoted CSV field: '"' doubled, line breaks as spaces.
+void append_csv_quoted(std::string& out, const std::string& s) {
   for (char c : s) {
-    if (c == '"') q += "\"\"";
-    else if (c == '\n' || c == '\r') q += ' ';
-    else q += c;
+    if (c == '"') out += "\"\"";
+    else if (c == '\n' || c == '\r') out += ' ';
+    else out += c;
   }
-  return q + "\"";
 }
 
-std::string number(double v) { return fmt::format("{:.17g}", v); }
-
-/// Splits one CSV line (quotes as csv_quote writes them).
+/// Splits one CSV line (quotes as format_sample_line writes them).
 std::vector<std::string> split_csv(const std::string& line) {
   std::vector<std::string> out;
   std::string cur;
@@ -82,11 +80,33 @@ std::string samples_header(const Study& s) {
   return h + ",reason";
 }
 
-std::string sample_line(const Study& s, const FlightEngine& engine, std::uint64_t i) {
-  const Draw d = draw_sample(s.spec, s.nominal, s.seed, i);
+void format_sample_line(std::string& line, std::uint64_t i, const Draw& d, const Outcome& o) {
+  char buf[32];  // "{:.17g}" of a double needs at most 24 characters ("-2.2250738585072014e-308")
+  const auto num = [&](double v) {
+    const auto r = fmt::format_to_n(buf, sizeof buf, "{:.17g}", v);
+    line.push_back(',');
+    line.append(buf, r.out);
+  };
+  line.clear();  // keeps the capacity
+  line.append(buf, std::to_chars(buf, buf + sizeof buf, i).ptr);
+  line.push_back(',');
+  line.append(o.status);
+  for (double v : d.values) num(v);
+  // The numbers of outcome_values(o), in its order, without building its vector.
+  for (double v : {o.impact_x_m, o.impact_y_m, o.downrange_m, o.crossrange_m, o.ground_range_m, o.azimuth_deg,
+                   o.apogee_m, o.flight_time_s, o.impact_speed_mps, o.max_mach, o.max_qbar_pa})
+    num(v);
+  for (double v : o.burnout_speed_mps) num(v);
+  line.append(",\"");
+  append_csv_quoted(line, o.reason);
+  line.push_back('"');
+}
+
+void sample_line(const Study& s, const FlightEngine& engine, std::uint64_t i, SampleWorkspace& ws, std::string& line) {
+  draw_sample(s.spec, s.nominal, s.seed, i, ws.draw);
   Outcome o;
   try {
-    o = engine.fly(apply_draw(s.spec, s.nominal, d));
+    o = engine.fly(ws.apply(s.spec, s.nominal));
   } catch (const InputError& e) {  // a drawn vehicle that is not valid: the sample's outcome
     o.status = "invalid";
     o.reason = std::string("the drawn vehicle is invalid: ") + e.what();
@@ -96,12 +116,14 @@ std::string sample_line(const Study& s, const FlightEngine& engine, std::uint64_
     o.reason = e.what();
     o.burnout_speed_mps.assign(s.nominal.stages.size(), std::numeric_limits<double>::quiet_NaN());
   }
-  // Built with append: GCC 12 warns (-Wrestrict, a false positive) on "," + std::string.
-  std::string line = std::to_string(i);
-  line.append(",").append(o.status);
-  for (double v : d.values) line.append(",").append(number(v));
-  for (double v : outcome_values(o)) line.append(",").append(number(v));
-  return line.append(",").append(csv_quote(o.reason));
+  format_sample_line(line, i, ws.draw, o);
+}
+
+std::string sample_line(const Study& s, const FlightEngine& engine, std::uint64_t i) {
+  SampleWorkspace ws(s.spec, s.nominal);
+  std::string line;
+  sample_line(s, engine, i, ws, line);
+  return line;
 }
 
 Journal read_journal(const std::filesystem::path& path, const std::string& header, long samples) {
@@ -145,15 +167,22 @@ void run_indices(const Study& s, const std::vector<std::uint64_t>& indices, cons
   std::mutex m;
   std::condition_variable cv;
   std::deque<std::pair<std::uint64_t, std::string>> done;
+  std::vector<std::string> free_lines;  // lines already handed to on_line: their storage is reused
   std::exception_ptr error;
   int running = std::max(1, o.threads);
   const auto worker = [&] {
     try {
       const FlightEngine engine(s.run, s.nominal.launch.psi0_rad);  // one per thread
+      SampleWorkspace ws(s.spec, s.nominal);                        // likewise
+      std::string line;
       for (std::size_t k; (k = next.fetch_add(1)) < indices.size();) {
-        std::string line = sample_line(s, engine, indices[k]);
+        sample_line(s, engine, indices[k], ws, line);
         const std::lock_guard<std::mutex> lock(m);
         done.emplace_back(indices[k], std::move(line));
+        if (!free_lines.empty()) {
+          line = std::move(free_lines.back());
+          free_lines.pop_back();
+        }
         cv.notify_one();
       }
     } catch (...) {
@@ -177,6 +206,7 @@ void run_indices(const Study& s, const std::vector<std::uint64_t>& indices, cons
       lock.unlock();
       o.on_line(item.first, item.second);
       lock.lock();
+      free_lines.push_back(std::move(item.second));
     }
     if (o.poll) {
       lock.unlock();

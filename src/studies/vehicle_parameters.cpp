@@ -6,6 +6,7 @@
 #include <functional>
 #include <map>
 #include <numbers>
+#include <type_traits>
 
 #include "balsim/error.hpp"
 #include "balsim/io/vehicle_yaml.hpp"
@@ -110,19 +111,25 @@ std::optional<Split> split(const std::string& path) {
   return s;
 }
 
-}  // namespace
+/// A resolved key path: the field, and the object its offset is taken from (the Vehicle, or
+/// the motor type / stage element of a listed section).
+struct Resolved {
+  ParamRef ref;
+  ParamAccessor::Base base = ParamAccessor::Base::Vehicle;
+  std::size_t index = 0;
+};
 
-std::optional<ParamRef> resolve_parameter(Vehicle& v, const std::string& path, std::string* why) {
-  const auto fail = [&](const std::string& w) -> std::optional<ParamRef> {
+std::optional<Resolved> resolve(Vehicle& v, const std::string& path, std::string* why) {
+  const auto fail = [&](const std::string& w) -> std::optional<Resolved> {
     if (why) *why = w;
     return std::nullopt;
   };
   const auto sp = split(path);
   if (!sp) return fail("not a key path; expected section.key or section[i].key");
-  const auto leaf = [&](const Fields& f, const std::string& key, const std::string& where) -> std::optional<ParamRef> {
+  const auto leaf = [&](const Fields& f, const std::string& key, const std::string& where) -> std::optional<Resolved> {
     const auto it = f.find(key);
     if (it == f.end()) return fail("no numeric parameter '" + key + "' in " + where + "; expected one of: " + known(f));
-    return ParamRef{it->second, is_angle(key)};
+    return Resolved{ParamRef{it->second, is_angle(key)}};
   };
   const bool listed = sp->section == "motors" || sp->section == "stages";
   if (!listed && sp->index) return fail("'" + sp->section + "' is not a list; expected " + sp->section + ".key");
@@ -155,18 +162,66 @@ std::optional<ParamRef> resolve_parameter(Vehicle& v, const std::string& path, s
       return fail(sp->section + "[" + std::to_string(idx) + "] does not exist; the vehicle has " +
                   std::to_string(count) + " " + sp->section);
     const std::string where = indexed_key(sp->section, idx);
-    return motors ? leaf(motor_fields(v.motor_types[idx]), rest, where) : leaf(stage_fields(v.stages[idx]), rest, where);
+    auto r = motors ? leaf(motor_fields(v.motor_types[idx]), rest, where) : leaf(stage_fields(v.stages[idx]), rest, where);
+    if (r) {
+      r->base = motors ? ParamAccessor::Base::Motor : ParamAccessor::Base::Stage;
+      r->index = idx;
+    }
+    return r;
   }
   return fail("unknown section '" + sp->section +
               "'; expected launch, environment, aerodynamics, airframe, payload, motors or stages");
 }
 
+/// The object an accessor's offset counts from.
+template <class V>
+auto* base_of(V& v, ParamAccessor::Base b, std::size_t i) {
+  using C = std::conditional_t<std::is_const_v<V>, const char, char>;
+  switch (b) {
+    case ParamAccessor::Base::Motor: return reinterpret_cast<C*>(&v.motor_types[i]);
+    case ParamAccessor::Base::Stage: return reinterpret_cast<C*>(&v.stages[i]);
+    case ParamAccessor::Base::Vehicle: break;
+  }
+  return reinterpret_cast<C*>(&v);
+}
+
+}  // namespace
+
+std::optional<ParamRef> resolve_parameter(Vehicle& v, const std::string& path, std::string* why) {
+  const auto r = resolve(v, path, why);
+  if (!r) return std::nullopt;
+  return r->ref;
+}
+
+std::optional<ParamAccessor> compile_parameter(const Vehicle& v, const std::string& path, std::string* why) {
+  Vehicle& m = const_cast<Vehicle&>(v);  // resolve only takes the field's address here
+  const auto r = resolve(m, path, why);
+  if (!r) return std::nullopt;
+  ParamAccessor a;
+  a.base = r->base;
+  a.index = r->index;
+  a.offset = reinterpret_cast<const char*>(r->ref.field) - base_of(v, r->base, r->index);
+  a.angle = r->ref.angle;
+  return a;
+}
+
+double& ParamAccessor::field(Vehicle& v) const {
+  return *reinterpret_cast<double*>(base_of(v, base, index) + offset);
+}
+
+double ParamAccessor::field(const Vehicle& v) const {
+  return *reinterpret_cast<const double*>(base_of(v, base, index) + offset);
+}
+
+double ParamAccessor::get(const Vehicle& v) const {
+  return angle ? field(v) * (180.0 / std::numbers::pi) : field(v);
+}
+
 double get_parameter(const Vehicle& v, const std::string& path) {
-  Vehicle& m = const_cast<Vehicle&>(v);  // resolve only reads through the pointer here
   std::string why;
-  const auto r = resolve_parameter(m, path, &why);
-  if (!r) throw InputError(path, why);
-  return r->angle ? *r->field * (180.0 / std::numbers::pi) : *r->field;
+  const auto a = compile_parameter(v, path, &why);
+  if (!a) throw InputError(path, why);
+  return a->get(v);
 }
 
 void set_parameter(Vehicle& v, const std::string& path, double value) {

@@ -18,6 +18,7 @@
 // depend only on (seed, i, j).
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -52,6 +53,23 @@ struct ParamRef {
 /// The field behind a key path (std::nullopt when the path names no numeric parameter). `why`
 /// receives the reason and the known keys at the failing level.
 std::optional<ParamRef> resolve_parameter(Vehicle& v, const std::string& path, std::string* why = nullptr);
+
+/// A key path resolved once per study: where its scalar sits in ANY Vehicle of the shape of the
+/// one it was compiled on (the same motor types and stages up to `index`), found without a
+/// lookup — the byte offset of the double inside the Vehicle (launch, environment,
+/// aerodynamics, airframe, payload) or inside element `index` of motor_types / stages.
+struct ParamAccessor {
+  enum class Base : unsigned char { Vehicle, Motor, Stage };
+  Base base = Base::Vehicle;
+  std::size_t index = 0;
+  std::ptrdiff_t offset = 0;
+  bool angle = false;  ///< the file gives degrees, the Vehicle holds radians
+  double& field(Vehicle& v) const;        ///< in Vehicle units
+  double field(const Vehicle& v) const;   ///< in Vehicle units
+  double get(const Vehicle& v) const;     ///< in file units, as get_parameter
+};
+/// The accessor of a key path on `v` (std::nullopt and `why` as resolve_parameter).
+std::optional<ParamAccessor> compile_parameter(const Vehicle& v, const std::string& path, std::string* why = nullptr);
 /// The value of a parameter in file units.
 double get_parameter(const Vehicle& v, const std::string& path);
 /// Sets a parameter given in file units (degrees via deg_to_rad, as the loader does).
@@ -63,6 +81,9 @@ struct Parameter {
   Apply apply = Apply::Offset;
   double nominal = 0.0;  ///< in file units
   int line = 0, column = 0;  ///< where the entry is, for messages
+  /// `path` compiled on the nominal by parse_dispersions (a Parameter built otherwise is
+  /// compiled on each use).
+  std::optional<ParamAccessor> access;
 };
 
 struct WindDispersion {
@@ -101,14 +122,36 @@ struct Draw {
 /// wind.level[k].dw1_mps / dw2_mps, atmosphere.dT_pct / dp_pct, stages[i].no_ignition (0/1),
 /// stages[i].burn_fraction (1 = full burn).
 std::vector<std::string> draw_columns(const DispersionSpec& s, const Vehicle& nominal);
-/// Sample i's draws (pure function of seed, i and the spec).
+/// Sample i's draws (pure function of seed, i and the spec) into `out`, whose storage is reused:
+/// once it has held a draw of this spec, no allocation.
+void draw_sample(const DispersionSpec& s, const Vehicle& nominal, std::uint64_t seed, std::uint64_t i, Draw& out);
+/// The same, returned by value.
 Draw draw_sample(const DispersionSpec& s, const Vehicle& nominal, std::uint64_t seed, std::uint64_t i);
 /// The draws of the nominal vehicle (every parameter at its nominal, no failure).
 Draw nominal_draw(const DispersionSpec& s, const Vehicle& nominal);
-/// The vehicle a draw describes (the nominal, changed in memory). Throws InputError when the
-/// drawn vehicle is invalid (e.g. a negative mass): the runner records that as the sample's
-/// failure.
+/// The vehicle a draw describes, written in place into `out`: a copy of `nominal`, or the
+/// vehicle of an earlier apply_draw of the same spec and nominal. It first restores from the
+/// nominal what a draw changes (the dispersed scalars; the wind and atmosphere arrays by
+/// copy-assignment, which keeps their capacity; the failure stages' flags and motor types),
+/// then applies `d`. An early burnout's private motor type is taken from `spare_motors` and
+/// given back there on the next call, so that its name and thrust table keep their storage.
+/// Throws InputError when the drawn vehicle is invalid (e.g. a negative mass): the runner
+/// records that as the sample's failure.
+void apply_draw(const DispersionSpec& s, const Vehicle& nominal, const Draw& d, Vehicle& out,
+                std::vector<MotorType>& spare_motors);
+/// The same on a fresh copy of the nominal, returned by value.
 Vehicle apply_draw(const DispersionSpec& s, const Vehicle& nominal, const Draw& d);
+
+/// One thread's sample storage: after its first sample, draw_sample and apply_draw into it
+/// allocate nothing (tests/test_sample_allocations.cpp).
+struct SampleWorkspace {
+  Draw draw;
+  Vehicle vehicle;                      ///< the sample's vehicle, written in place
+  std::vector<MotorType> spare_motors;  ///< see apply_draw
+  SampleWorkspace(const DispersionSpec& s, const Vehicle& nominal);
+  /// apply_draw of `draw` into `vehicle`.
+  const Vehicle& apply(const DispersionSpec& s, const Vehicle& nominal);
+};
 /// True when one of the dispersed parameters breaks the axial symmetry the 'axisymmetric' and
 /// 'nonrolling' formulations need (a radial cg, I_zz ≠ I_yy, a pseudo fin, thrust angles, ...).
 bool breaks_symmetry(const DispersionSpec& s);

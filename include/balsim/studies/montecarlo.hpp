@@ -60,6 +60,12 @@ std::string resolve_formulation(Vehicle& nominal, const DispersionSpec& spec);
 std::string samples_header(const Study& s);
 /// One line of samples.csv for sample i (no newline): draws, flies and formats.
 std::string sample_line(const Study& s, const FlightEngine& engine, std::uint64_t i);
+/// The same into `line`, with the thread's workspace `ws` (built on s.spec, s.nominal): the
+/// draw, the vehicle and the line reuse their storage from one sample to the next.
+void sample_line(const Study& s, const FlightEngine& engine, std::uint64_t i, SampleWorkspace& ws, std::string& line);
+/// Sample i's line of samples.csv (no newline) from its draw and outcome, written into `line`
+/// (cleared first; no allocation once its capacity holds a line of this study).
+void format_sample_line(std::string& line, std::uint64_t i, const Draw& d, const Outcome& o);
 
 /// Existing samples.csv content: lines by sample index (complete, well-formed lines only).
 struct Journal {
