@@ -1,4 +1,5 @@
-# One Boost.Test executable per test_*.cpp file; each registered with ctest.
+# One Boost.Test executable per test_*.cpp file; each registered with ctest (test_sample_allocations
+# among them: it replaces the global operator new of its own executable only).
 file(GLOB BALSIM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(src ${BALSIM_TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)

@@ -294,9 +294,23 @@ Vehicle apply_draw(const DispersionSpec& s, const Vehicle& nominal, const Draw& 
 }
 
 SampleWorkspace::SampleWorkspace(const DispersionSpec& s, const Vehicle& nominal) : vehicle(nominal) {
-  // Room for one burnout motor type per failure entry, so that neither list ever grows again.
+  // Room for one burnout motor type per failure entry, so that neither list ever grows, and a
+  // spare for each whose name and thrust table can hold any failure stage's motor type and the
+  // " (burnout at 0.xxxxxx)" suffix: even a sample's first burnout allocates nothing.
   vehicle.motor_types.reserve(nominal.motor_types.size() + s.failures.size());
   spare_motors.reserve(s.failures.size());
+  std::size_t name = 0, points = 0;
+  for (const auto& f : s.failures) {
+    const MotorType& m = nominal.motor_types[static_cast<std::size_t>(nominal.stages[f.stage].motor_type)];
+    name = std::max(name, m.name.size());
+    points = std::max(points, m.thrust.x.size());
+  }
+  for (std::size_t k = 0; k < s.failures.size(); ++k) {
+    MotorType& m = spare_motors.emplace_back();
+    m.name.reserve(name + 32);
+    m.thrust.x.reserve(points);
+    m.thrust.y.reserve(points);
+  }
 }
 
 const Vehicle& SampleWorkspace::apply(const DispersionSpec& s, const Vehicle& nominal) {
