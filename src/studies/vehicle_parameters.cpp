@@ -1,4 +1,5 @@
-// balsim — key paths of a vehicle file → the Vehicle's scalar fields (see dispersion.hpp).
+// balsim — key paths of a vehicle file → the Vehicle's scalar fields, and the accessors compiled from
+// them once per study (see dispersion.hpp).
 // The names are the vehicle file's (docs/vehicle-format.md); *_deg and *_dps are degrees in
 // the file and radians in the Vehicle.
 #include <cctype>
