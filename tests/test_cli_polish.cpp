@@ -185,6 +185,19 @@ BOOST_AUTO_TEST_CASE(sanity_warnings_and_the_static_margin) {
   const std::string pos = write(d, "pos.yaml", edit(kMinimal, "clp: -10", "clp: 10"));
   BOOST_REQUIRE_EQUAL(run("run '" + pos + "' -q --t-stop 0.5 --output-dir '" + (d / "pos").string() + "'", d / "pos.log"), 0);
   BOOST_TEST(slurp(d / "pos.log").find("aerodynamics.clp: 10 is positive") != std::string::npos, slurp(d / "pos.log"));
+
+  // Atmosphere deviations: row 1 is inside ±50 %, row 2 (−60 % pressure) is not and is named; a
+  // file whose rows all lie within ±50 % gets no such warning.
+  const auto dev_run = [&](const std::string& name, const std::string& rows) {
+    const std::string f = write(d, name + ".yaml", kMinimal + "\nenvironment:\n  atmosphere_deviations: " + rows + "\n");
+    BOOST_REQUIRE_EQUAL(run("run '" + f + "' -q --t-stop 0.2 --output-dir '" + (d / name).string() + "'", d / (name + ".log")), 0);
+    return slurp(d / (name + ".log"));
+  };
+  const std::string bad = dev_run("dev", "[[0, 10, -5], [5000, 0, -60]]");
+  BOOST_TEST(bad.find("environment.atmosphere_deviations: row 2 (altitude 5000 m) deviates by 0 % in temperature and "
+                      "-60 % in pressure") != std::string::npos, bad);
+  const std::string fine = dev_run("dev_ok", "[[0, 50, -50], [5000, -50, 50]]");
+  BOOST_TEST(fine.find("atmosphere_deviations") == std::string::npos, fine);
 }
 
 BOOST_AUTO_TEST_CASE(a_time_limited_run_says_apogee_and_impact_were_not_reached) {

@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <vector>
 
 #include "balsim/error.hpp"
@@ -11,6 +12,9 @@
 namespace balsim {
 
 namespace {
+
+/// |ΔT| or |Δp| above this [%] is warned about (see sanity_warnings()).
+constexpr double kDeviationWarnPct = 50.0;
 
 /// x_cg in F_R [m] with `propellant` per stage.
 double cg_x(const MassModel& mm, const std::vector<double>& propellant) {
@@ -41,6 +45,22 @@ std::vector<std::string> sanity_warnings(const Vehicle& v) {
       w.push_back(fmt::format("{}: {} is positive: damping coefficients are negative, a positive one feeds the {} "
                               "instead of damping it (a sign typo? the flight may diverge)",
                               d.key, message_number(d.value), d.rate));
+  // Atmosphere deviations far beyond Earth's air (A1.2 items 76–79 give no bound; the
+  // validator only keeps T and p positive). Sea-level records span about 184–330 K
+  // (−36 % to +15 % of 288.15 K) and 870–1084 hPa (−14 % to +7 %); ±50 % is well past both.
+  const AtmosphereSpec& at = v.atmosphere;
+  for (std::size_t i = 0; i < at.dev_alt_m.size(); ++i) {
+    const double dT = i < at.dev_temperature_pct.size() ? at.dev_temperature_pct[i] : 0.0;
+    const double dp = i < at.dev_pressure_pct.size() ? at.dev_pressure_pct[i] : 0.0;
+    if (std::abs(dT) <= kDeviationWarnPct && std::abs(dp) <= kDeviationWarnPct) continue;
+    w.push_back(fmt::format("environment.atmosphere_deviations: row {} (altitude {} m) deviates by {} % in "
+                            "temperature and {} % in pressure, beyond ±{} % (Earth's sea-level records are within "
+                            "−36/+15 % and −14/+7 %); density scales by (1 + dp)/(1 + dT), a flight in such air "
+                            "may be stiff or meaningless (percent, not a fraction?)",
+                            i + 1, message_number(at.dev_alt_m[i]), message_number(dT), message_number(dp),
+                            message_number(kDeviationWarnPct)));
+    break;  // one warning names the first such row
+  }
   if (a.ref_diameter_m <= 0.0 || a.mach.empty()) return w;
   const MassModel mm(v);
   const std::vector<double> loaded = mm.loaded_propellant_kg();

@@ -9,7 +9,9 @@
 //     every stage burnt out: x_cp = x_ac(M) + DXCP (plume factors not applied, they act only
 //     while a motor burns), x_cg from the mass model (physics/mass_properties.hpp), both F_R x
 //     (rearward from the nose). The normal force's moment Z_ABnom (x_ac − x_cg) of (2.4,13b)
-//     restores α only when x_ac > x_cg.
+//     restores α only when x_ac > x_cg;
+//   * an atmosphere deviation row beyond ±50 % in temperature or pressure (A1.2 items 78–79:
+//     far outside any air measured on Earth; the first such row is named).
 #pragma once
 
 #include <string>
