@@ -6,8 +6,7 @@
 //       samples 0…N−1 of seed 1 on T threads (run_indices); items_per_second = samples/s
 //       (wall clock: real time, since the work is on worker threads).
 //   MPI: not a Google Benchmark (it needs mpirun); time the CLI instead:
-//       time mpirun -np 2 --allow-run-as-root build/balsim montecarlo vehicles/robot9_dispersion.yaml \
-//            -n 400 --threads 1 --no-plots -q --output-dir /tmp/mpi
+//       time mpirun -np 2 --allow-run-as-root build/balsim montecarlo vehicles/robot9_dispersion.yaml -n 400 --threads 1 --no-plots -q --output-dir /tmp/mpi
 //
 //   bench_montecarlo --impact-error[=N]   the impact-point error of study settings: for the
 //       nominal and the first N (default 200) samples of vehicles/robot9_dispersion.yaml (seed 1),

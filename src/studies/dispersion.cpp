@@ -156,8 +156,8 @@ void draw_sample(const DispersionSpec& s, const Vehicle& v, std::uint64_t seed, 
     const Parameter& p = s.parameters[j];
     Stream st(seed, i, static_cast<std::uint32_t>(j));
     const ParamAccessor a = accessor(p, v);
-    const double x = applied(p, a.field(v), a.angle, draw(p.dist, st));
-    d.values.push_back(a.angle ? x * kDeg : x);  // file units; apply_draw uses the exact x
+    const double x = applied(p, a.field(v), a.angle(), draw(p.dist, st));
+    d.values.push_back(a.angle() ? x * kDeg : x);  // file units; apply_draw uses the exact x
   }
   const auto optional_draw = [&](const std::optional<Distribution>& dist, std::uint32_t stream) {
     if (!dist) return;
@@ -232,7 +232,7 @@ void apply_draw(const DispersionSpec& s, const Vehicle& nominal, const Draw& d, 
     const double x = d.values[c++];
     // Recompute the exact Vehicle-unit value where the draw is not the nominal itself, so that
     // a degree value written with 17 digits maps back to the same radians (deg_to_rad).
-    if (x != a.get(nominal)) field = a.angle ? deg_to_rad(x) : x;
+    if (x != a.get(nominal)) field = a.angle() ? deg_to_rad(x) : x;
   }
   WindSpec& w = v.wind;
   const double scale = s.wind.scale ? d.values[c++] : 1.0;

@@ -2,12 +2,13 @@
 // them once per study (see dispersion.hpp).
 // The names are the vehicle file's (docs/vehicle-format.md); *_deg and *_dps are degrees in
 // the file and radians in the Vehicle.
+#include <algorithm>
 #include <cctype>
 #include <cstdlib>
-#include <functional>
-#include <map>
 #include <numbers>
-#include <type_traits>
+#include <span>
+#include <string_view>
+#include <vector>
 
 #include "balsim/error.hpp"
 #include "balsim/io/vehicle_yaml.hpp"
@@ -17,64 +18,73 @@ namespace balsim::studies {
 
 namespace {
 
-using Fields = std::map<std::string, double*>;
+/// One numeric key of a section: its name in the vehicle file and the Vehicle's double behind
+/// it (element i of motor_types / stages for the listed sections; i unused elsewhere).
+struct FieldDef {
+  std::string_view name;
+  ParamAccessor::Getter get;
+};
 
-void point(Fields& f, const std::string& key, Cylindrical& c) {
-  f[key + ".x_m"] = &c.x_m;
-  f[key + ".r_m"] = &c.r_m;
-  f[key + ".phi_deg"] = &c.phi_rad;
-}
+// Captureless lambdas, one per key, so that an accessor is a plain function pointer: standard
+// C++ for any Vehicle layout, no offsets into objects that are not standard-layout.
+#define BALSIM_FIELD(key, expr) FieldDef{key, [](Vehicle& v, std::size_t i) -> double& { (void)i; return expr; }}
+#define BALSIM_POINT(key, obj)                                                                     \
+  BALSIM_FIELD(key ".x_m", obj.x_m), BALSIM_FIELD(key ".r_m", obj.r_m),                            \
+      BALSIM_FIELD(key ".phi_deg", obj.phi_rad)
 
-Fields launch_fields(LaunchSpec& l) {
-  return {{"rail_length_m", &l.rail_length_m}, {"x_m", &l.x0_m},           {"y_m", &l.y0_m},
-          {"altitude_m", &l.altitude_m},       {"u_mps", &l.u0_mps},        {"v_mps", &l.v0_mps},
-          {"w_mps", &l.w0_mps},                {"elevation_deg", &l.theta0_rad}, {"azimuth_deg", &l.psi0_rad},
-          {"roll_deg", &l.phi0_rad},           {"p_dps", &l.p0_radps},      {"q_dps", &l.q0_radps},
-          {"r_dps", &l.r0_radps}};
-}
+constexpr FieldDef kLaunch[] = {
+    BALSIM_FIELD("rail_length_m", v.launch.rail_length_m), BALSIM_FIELD("x_m", v.launch.x0_m),
+    BALSIM_FIELD("y_m", v.launch.y0_m),                     BALSIM_FIELD("altitude_m", v.launch.altitude_m),
+    BALSIM_FIELD("u_mps", v.launch.u0_mps),                 BALSIM_FIELD("v_mps", v.launch.v0_mps),
+    BALSIM_FIELD("w_mps", v.launch.w0_mps),                 BALSIM_FIELD("elevation_deg", v.launch.theta0_rad),
+    BALSIM_FIELD("azimuth_deg", v.launch.psi0_rad),         BALSIM_FIELD("roll_deg", v.launch.phi0_rad),
+    BALSIM_FIELD("p_dps", v.launch.p0_radps),               BALSIM_FIELD("q_dps", v.launch.q0_radps),
+    BALSIM_FIELD("r_dps", v.launch.r0_radps)};
 
-Fields aero_fields(AeroSpec& a) {
-  return {{"reference_diameter_m", &a.ref_diameter_m}, {"reference_area_m2", &a.ref_area_m2},
-          {"fxcd", &a.fxcd}, {"fxcn", &a.fxcn}, {"dxcp_m", &a.dxcp_m}, {"clp", &a.clp}, {"cmq", &a.cmq},
-          {"cnr", &a.cnr}, {"cl_delta", &a.cl_delta}, {"fin_cant_deg", &a.fin_cant_rad},
-          {"pseudo_fin.cl_alpha", &a.pf_cl_alpha}, {"pseudo_fin.cant_deg", &a.pf_cant_rad},
-          {"pseudo_fin.x_m", &a.pf_x_m}, {"pseudo_fin.phi_deg", &a.pf_phi_rad},
-          {"pseudo_fin.efficiency", &a.pf_efficiency}};
-}
+constexpr FieldDef kAero[] = {
+    BALSIM_FIELD("reference_diameter_m", v.aero.ref_diameter_m), BALSIM_FIELD("reference_area_m2", v.aero.ref_area_m2),
+    BALSIM_FIELD("fxcd", v.aero.fxcd),           BALSIM_FIELD("fxcn", v.aero.fxcn),
+    BALSIM_FIELD("dxcp_m", v.aero.dxcp_m),       BALSIM_FIELD("clp", v.aero.clp),
+    BALSIM_FIELD("cmq", v.aero.cmq),             BALSIM_FIELD("cnr", v.aero.cnr),
+    BALSIM_FIELD("cl_delta", v.aero.cl_delta),   BALSIM_FIELD("fin_cant_deg", v.aero.fin_cant_rad),
+    BALSIM_FIELD("pseudo_fin.cl_alpha", v.aero.pf_cl_alpha), BALSIM_FIELD("pseudo_fin.cant_deg", v.aero.pf_cant_rad),
+    BALSIM_FIELD("pseudo_fin.x_m", v.aero.pf_x_m), BALSIM_FIELD("pseudo_fin.phi_deg", v.aero.pf_phi_rad),
+    BALSIM_FIELD("pseudo_fin.efficiency", v.aero.pf_efficiency)};
 
-Fields airframe_fields(Airframe& a) {
-  Fields f{{"mass_kg", &a.mass_kg}, {"ixx_kgm2", &a.ixx_kgm2}, {"iyy_kgm2", &a.iyy_kgm2}, {"izz_kgm2", &a.izz_kgm2}};
-  point(f, "cg", a.cg);
-  return f;
-}
+constexpr FieldDef kAirframe[] = {BALSIM_FIELD("mass_kg", v.airframe.mass_kg), BALSIM_FIELD("ixx_kgm2", v.airframe.ixx_kgm2),
+                                  BALSIM_FIELD("iyy_kgm2", v.airframe.iyy_kgm2), BALSIM_FIELD("izz_kgm2", v.airframe.izz_kgm2),
+                                  BALSIM_POINT("cg", v.airframe.cg)};
 
-Fields payload_fields(Payload& p) {
-  Fields f{{"mass_kg", &p.mass_kg}};
-  point(f, "cg", p.cg);
-  return f;
-}
+constexpr FieldDef kPayload[] = {BALSIM_FIELD("mass_kg", v.payload.mass_kg), BALSIM_POINT("cg", v.payload.cg)};
 
-Fields motor_fields(MotorType& m) {
-  return {{"case_mass_kg", &m.case_mass_kg}, {"propellant_mass_kg", &m.propellant_mass_kg}, {"isp_s", &m.isp_s},
-          {"thrust_factor", &m.thrust_factor}, {"time_factor", &m.time_factor}};
-}
+constexpr FieldDef kMotor[] = {
+    BALSIM_FIELD("case_mass_kg", v.motor_types[i].case_mass_kg),
+    BALSIM_FIELD("propellant_mass_kg", v.motor_types[i].propellant_mass_kg),
+    BALSIM_FIELD("isp_s", v.motor_types[i].isp_s), BALSIM_FIELD("thrust_factor", v.motor_types[i].thrust_factor),
+    BALSIM_FIELD("time_factor", v.motor_types[i].time_factor)};
 
-Fields stage_fields(Stage& s) {
-  Fields f{{"ignition_time_s", &s.ignition_time_s}, {"theta_deg", &s.thrust_theta_rad},
-           {"delta_deg", &s.thrust_delta_rad},      {"nozzle_torque_m", &s.nozzle_torque_m},
-           {"plume_drag", &s.plume_drag},           {"plume_normal", &s.plume_normal},
-           {"plume_cp", &s.plume_cp}};
-  point(f, "thrust_point", s.thrust_point);
-  point(f, "case_cg", s.case_cg);
-  point(f, "propellant_cg", s.propellant_cg);
-  return f;
-}
+constexpr FieldDef kStage[] = {
+    BALSIM_FIELD("ignition_time_s", v.stages[i].ignition_time_s), BALSIM_FIELD("theta_deg", v.stages[i].thrust_theta_rad),
+    BALSIM_FIELD("delta_deg", v.stages[i].thrust_delta_rad),      BALSIM_FIELD("nozzle_torque_m", v.stages[i].nozzle_torque_m),
+    BALSIM_FIELD("plume_drag", v.stages[i].plume_drag),           BALSIM_FIELD("plume_normal", v.stages[i].plume_normal),
+    BALSIM_FIELD("plume_cp", v.stages[i].plume_cp),               BALSIM_POINT("thrust_point", v.stages[i].thrust_point),
+    BALSIM_POINT("case_cg", v.stages[i].case_cg),                 BALSIM_POINT("propellant_cg", v.stages[i].propellant_cg)};
 
-Fields environment_fields(GravitySpec& g) { return {{"g0_mps2", &g.g0_mps2}, {"earth_radius_m", &g.r_earth_m}}; }
+constexpr FieldDef kEnvironment[] = {BALSIM_FIELD("g0_mps2", v.gravity.g0_mps2),
+                                     BALSIM_FIELD("earth_radius_m", v.gravity.r_earth_m)};
 
-std::string known(const Fields& f) {
+#undef BALSIM_POINT
+#undef BALSIM_FIELD
+
+using Fields = std::span<const FieldDef>;
+
+/// The section's keys, sorted and comma-separated (the "expected one of" of a message).
+std::string known(Fields f) {
+  std::vector<std::string_view> names;
+  for (const FieldDef& d : f) names.push_back(d.name);
+  std::sort(names.begin(), names.end());
   std::string s;
-  for (const auto& [k, p] : f) s += (s.empty() ? "" : ", ") + k;
+  for (std::string_view n : names) s.append(s.empty() ? "" : ", ").append(n);
   return s;
 }
 
@@ -112,33 +122,26 @@ std::optional<Split> split(const std::string& path) {
   return s;
 }
 
-/// A resolved key path: the field, and the object its offset is taken from (the Vehicle, or
-/// the motor type / stage element of a listed section).
-struct Resolved {
-  ParamRef ref;
-  ParamAccessor::Base base = ParamAccessor::Base::Vehicle;
-  std::size_t index = 0;
-};
-
-std::optional<Resolved> resolve(Vehicle& v, const std::string& path, std::string* why) {
-  const auto fail = [&](const std::string& w) -> std::optional<Resolved> {
+std::optional<ParamAccessor> resolve(const Vehicle& v, const std::string& path, std::string* why) {
+  const auto fail = [&](const std::string& w) -> std::optional<ParamAccessor> {
     if (why) *why = w;
     return std::nullopt;
   };
   const auto sp = split(path);
   if (!sp) return fail("not a key path; expected section.key or section[i].key");
-  const auto leaf = [&](const Fields& f, const std::string& key, const std::string& where) -> std::optional<Resolved> {
-    const auto it = f.find(key);
-    if (it == f.end()) return fail("no numeric parameter '" + key + "' in " + where + "; expected one of: " + known(f));
-    return Resolved{ParamRef{it->second, is_angle(key)}};
+  const auto leaf = [&](Fields f, const std::string& key, const std::string& where,
+                        std::size_t index = 0) -> std::optional<ParamAccessor> {
+    for (const FieldDef& d : f)
+      if (d.name == key) return ParamAccessor(d.get, index, is_angle(key));
+    return fail("no numeric parameter '" + key + "' in " + where + "; expected one of: " + known(f));
   };
   const bool listed = sp->section == "motors" || sp->section == "stages";
   if (!listed && sp->index) return fail("'" + sp->section + "' is not a list; expected " + sp->section + ".key");
-  if (sp->section == "launch") return leaf(launch_fields(v.launch), sp->rest, "launch");
-  if (sp->section == "aerodynamics") return leaf(aero_fields(v.aero), sp->rest, "aerodynamics");
-  if (sp->section == "airframe") return leaf(airframe_fields(v.airframe), sp->rest, "airframe");
-  if (sp->section == "payload") return leaf(payload_fields(v.payload), sp->rest, "payload");
-  if (sp->section == "environment") return leaf(environment_fields(v.gravity), sp->rest, "environment");
+  if (sp->section == "launch") return leaf(kLaunch, sp->rest, "launch");
+  if (sp->section == "aerodynamics") return leaf(kAero, sp->rest, "aerodynamics");
+  if (sp->section == "airframe") return leaf(kAirframe, sp->rest, "airframe");
+  if (sp->section == "payload") return leaf(kPayload, sp->rest, "payload");
+  if (sp->section == "environment") return leaf(kEnvironment, sp->rest, "environment");
   if (listed) {
     std::size_t idx = 0;
     std::string rest = sp->rest;
@@ -163,59 +166,26 @@ std::optional<Resolved> resolve(Vehicle& v, const std::string& path, std::string
       return fail(sp->section + "[" + std::to_string(idx) + "] does not exist; the vehicle has " +
                   std::to_string(count) + " " + sp->section);
     const std::string where = indexed_key(sp->section, idx);
-    auto r = motors ? leaf(motor_fields(v.motor_types[idx]), rest, where) : leaf(stage_fields(v.stages[idx]), rest, where);
-    if (r) {
-      r->base = motors ? ParamAccessor::Base::Motor : ParamAccessor::Base::Stage;
-      r->index = idx;
-    }
-    return r;
+    return leaf(motors ? Fields(kMotor) : Fields(kStage), rest, where, idx);
   }
   return fail("unknown section '" + sp->section +
               "'; expected launch, environment, aerodynamics, airframe, payload, motors or stages");
 }
 
-/// The object an accessor's offset counts from.
-template <class V>
-auto* base_of(V& v, ParamAccessor::Base b, std::size_t i) {
-  using C = std::conditional_t<std::is_const_v<V>, const char, char>;
-  switch (b) {
-    case ParamAccessor::Base::Motor: return reinterpret_cast<C*>(&v.motor_types[i]);
-    case ParamAccessor::Base::Stage: return reinterpret_cast<C*>(&v.stages[i]);
-    case ParamAccessor::Base::Vehicle: break;
-  }
-  return reinterpret_cast<C*>(&v);
-}
-
 }  // namespace
 
 std::optional<ParamRef> resolve_parameter(Vehicle& v, const std::string& path, std::string* why) {
-  const auto r = resolve(v, path, why);
-  if (!r) return std::nullopt;
-  return r->ref;
+  const auto a = resolve(v, path, why);
+  if (!a) return std::nullopt;
+  return ParamRef{&a->field(v), a->angle()};
 }
 
 std::optional<ParamAccessor> compile_parameter(const Vehicle& v, const std::string& path, std::string* why) {
-  Vehicle& m = const_cast<Vehicle&>(v);  // resolve only takes the field's address here
-  const auto r = resolve(m, path, why);
-  if (!r) return std::nullopt;
-  ParamAccessor a;
-  a.base = r->base;
-  a.index = r->index;
-  a.offset = reinterpret_cast<const char*>(r->ref.field) - base_of(v, r->base, r->index);
-  a.angle = r->ref.angle;
-  return a;
-}
-
-double& ParamAccessor::field(Vehicle& v) const {
-  return *reinterpret_cast<double*>(base_of(v, base, index) + offset);
-}
-
-double ParamAccessor::field(const Vehicle& v) const {
-  return *reinterpret_cast<const double*>(base_of(v, base, index) + offset);
+  return resolve(v, path, why);
 }
 
 double ParamAccessor::get(const Vehicle& v) const {
-  return angle ? field(v) * (180.0 / std::numbers::pi) : field(v);
+  return angle_ ? field(v) * (180.0 / std::numbers::pi) : field(v);
 }
 
 double get_parameter(const Vehicle& v, const std::string& path) {

@@ -54,19 +54,23 @@ struct ParamRef {
 /// receives the reason and the known keys at the failing level.
 std::optional<ParamRef> resolve_parameter(Vehicle& v, const std::string& path, std::string* why = nullptr);
 
-/// A key path resolved once per study: where its scalar sits in ANY Vehicle of the shape of the
-/// one it was compiled on (the same motor types and stages up to `index`), found without a
-/// lookup — the byte offset of the double inside the Vehicle (launch, environment,
-/// aerodynamics, airframe, payload) or inside element `index` of motor_types / stages.
-struct ParamAccessor {
-  enum class Base : unsigned char { Vehicle, Motor, Stage };
-  Base base = Base::Vehicle;
-  std::size_t index = 0;
-  std::ptrdiff_t offset = 0;
-  bool angle = false;  ///< the file gives degrees, the Vehicle holds radians
-  double& field(Vehicle& v) const;        ///< in Vehicle units
-  double field(const Vehicle& v) const;   ///< in Vehicle units
-  double get(const Vehicle& v) const;     ///< in file units, as get_parameter
+/// A key path resolved once per study: the scalar it names in ANY Vehicle of the shape of the
+/// one it was compiled on (the same motor types and stages up to `index`), reached without a
+/// lookup — a function from (Vehicle, element index) to the field, one per key of the vehicle
+/// file (src/studies/vehicle_parameters.cpp).
+class ParamAccessor {
+ public:
+  using Getter = double& (*)(Vehicle&, std::size_t);
+  ParamAccessor(Getter g, std::size_t index, bool angle) : get_(g), index_(index), angle_(angle) {}
+  double& field(Vehicle& v) const { return get_(v, index_); }  ///< in Vehicle units
+  double field(const Vehicle& v) const { return get_(const_cast<Vehicle&>(v), index_); }  ///< read only
+  double get(const Vehicle& v) const;  ///< in file units, as get_parameter
+  bool angle() const { return angle_; }  ///< the file gives degrees, the Vehicle holds radians
+
+ private:
+  Getter get_;
+  std::size_t index_;
+  bool angle_;
 };
 /// The accessor of a key path on `v` (std::nullopt and `why` as resolve_parameter).
 std::optional<ParamAccessor> compile_parameter(const Vehicle& v, const std::string& path, std::string* why = nullptr);
