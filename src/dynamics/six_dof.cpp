@@ -159,6 +159,11 @@ void SixDof::evaluate_dynamics(double t, ConstVec y, const Branch& branch, Fligh
   if (!finite_terms(fp, {})) require_finite(fp, {});
 }
 
+void SixDof::rhs_keeping_point(double t, ConstVec y, Vec ydot, const Branch& branch, FlightPoint& fp) const {
+  evaluate_impl(t, y, branch, fp, ydot, nullptr, /*rhs_only=*/true, /*keep_point=*/true);
+  if (!finite_terms(fp, ydot)) require_finite(fp, ydot);
+}
+
 void SixDof::evaluate(double t, ConstVec y, const Branch& branch, FlightPoint& fp, Vec ydot,
                       const SuppliedTerms& terms) const {
   if (terms.mass == nullptr || terms.thrust == nullptr || terms.flow_kgps == nullptr)
@@ -167,13 +172,14 @@ void SixDof::evaluate(double t, ConstVec y, const Branch& branch, FlightPoint& f
 }
 
 void SixDof::evaluate_impl(double t, ConstVec y, const Branch& branch, FlightPoint& fp, Vec ydot,
-                           const SuppliedTerms* supplied, bool rhs_only) const {
+                           const SuppliedTerms* supplied, bool rhs_only, bool keep_point) const {
   const StateLayout& S = layout_;
   const Formulation form = vehicle_.sim.formulation;
   const bool nonrolling = form == Formulation::Nonrolling;
   // rhs() alone (a derivative, no flight point kept): the quantities only events and outputs
-  // read — fp.accel_I, fp.rail_s_m — are skipped too; evaluate_dynamics() (no ydot) keeps them.
-  const bool bare = rhs_only && !ydot.empty();
+  // read — fp.accel_I, fp.rail_s_m — are skipped too; evaluate_dynamics() (no ydot) and
+  // rhs_keeping_point() keep them.
+  const bool bare = rhs_only && !ydot.empty() && !keep_point;
   const double tb = branch.select(t);
   fp.t = t;
   fp.mode = static_cast<LaunchMode>(branch.mode);

@@ -48,7 +48,7 @@ class CvodeStepper final : public Stepper {
   }
   void reinit(double t) override {
     ses_->harvest(*stats_, bdf());
-    cb_.take_root_calls(stats_->root_evals);
+    cb_.take_root_calls(stats_->root_evals, stats_->shared_root_evals);
     // CvodeSettings::h_init is for the very first step; after a discontinuity CVODE's own
     // estimate (order 1, tolerance-based) beat every multiple of the last step tried.
     if (s_.h_init > 0.0 && reinits_ == 0) check(CVodeSetInitStep(ses_->mem(), 0.0), "CVodeSetInitStep", t);
@@ -99,7 +99,7 @@ class CvodeStepper final : public Stepper {
   }
   void harvest() override {
     if (ses_) ses_->harvest(*stats_, bdf());
-    cb_.take_root_calls(stats_->root_evals);
+    cb_.take_root_calls(stats_->root_evals, stats_->shared_root_evals);
   }
   std::string local_error_report() override {
     if (!ses_) return {};

@@ -130,7 +130,10 @@ class ErkStepper final : public Stepper {
   /// The first run creates every ARKODE object; a later run of the same size and event count
   /// (IntegratorSession: one stepper per thread) re-initialises them (ERKStepReInit) instead.
   void start(double t0, ConstVec y0) override {
-    cb_.attach(*problem_, *branch_, *guard_);
+    // The step end's rhs serves the root functions there (SharedEvaluation): one per run.
+    shared_.reset();
+    if (s_.share_step_end && problem_->shared_evaluation) shared_ = problem_->shared_evaluation();
+    cb_.attach(*problem_, *branch_, *guard_, shared_.get());
     cb_.error = nullptr;
     cb_.message.clear();
     t_ = t0;
@@ -221,7 +224,7 @@ class ErkStepper final : public Stepper {
     stats_->steps += c.steps - base_.steps;
     stats_->rhs_evals += c.rhs - base_.rhs;
     stats_->error_test_failures += c.etf - base_.etf;
-    cb_.take_root_calls(stats_->root_evals);  // not ERKStepGetNumGEvals (CallbackData::g_calls)
+    cb_.take_root_calls(stats_->root_evals, stats_->shared_root_evals);  // not ERKStepGetNumGEvals (CallbackData::g_calls)
     base_ = c;
   }
   std::string local_error_report() override {
@@ -304,6 +307,7 @@ class ErkStepper final : public Stepper {
   }
 
   ErkSettings s_;
+  std::unique_ptr<SharedEvaluation> shared_;  ///< this run's (null: none); before cb_, which points to it
   CallbackData cb_;
   double t_ = 0.0, last_good_t_ = 0.0;
   long steps_since_reset_ = 0;

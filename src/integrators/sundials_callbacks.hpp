@@ -8,8 +8,11 @@
 // the run on the driver's last good state with status model_range: event_driver.cpp).
 #pragma once
 
+#include <algorithm>
+#include <cstring>
 #include <exception>
 #include <string>
+#include <vector>
 
 #include <nvector/nvector_serial.h>
 
@@ -34,19 +37,43 @@ struct CallbackData {
   /// each ERKStepReset (measured on robot9: 5, 24, 3, 2 at successive resets), so a flight
   /// with restarts reported only the calls since its last one (707 of 1,301).
   long g_calls = 0;
+  /// Optional (ERKStep): the rhs through this, which keeps its evaluation; the root function
+  /// takes the event values from it when its (t, y, branch) are bitwise those of the last rhs
+  /// call that returned (`kept`). Null: rhs and root function evaluate on their own.
+  SharedEvaluation* shared = nullptr;
+  struct Kept {
+    bool valid = false;
+    double t = 0.0;
+    Branch branch;
+    std::vector<double> y;
+  } kept;
+  long shared_calls = 0;  ///< root-function calls served by `shared` (as g_calls)
 
-  void attach(const Problem& p, const Branch& b, ModelRangeGuard& g) {
+  void attach(const Problem& p, const Branch& b, ModelRangeGuard& g, SharedEvaluation* s = nullptr) {
     sys = p.system;
     problem = &p;
     n = p.y0.size();
     branch = &b;
     guard = &g;
     g_calls = 0;
+    shared = s;
+    shared_calls = 0;
+    kept.valid = false;
+    kept.y.resize(n);
+  }
+  /// Is (t, y, b) bit for bit the point of the kept evaluation? (memcmp: −0.0 ≠ +0.0 and a NaN
+  /// Branch::t equals itself, as bits.)
+  bool at_kept(double t, const double* y, const Branch& b) const noexcept {
+    return kept.valid && std::memcmp(&t, &kept.t, sizeof t) == 0 &&
+           std::memcmp(&b.t, &kept.branch.t, sizeof b.t) == 0 && b.mode == kept.branch.mode &&
+           std::memcmp(y, kept.y.data(), n * sizeof(double)) == 0;
   }
   /// Moves the root-function calls counted so far into `root_evals`.
-  void take_root_calls(long& root_evals) noexcept {
+  void take_root_calls(long& root_evals, long& shared_root_evals) noexcept {
     root_evals += g_calls;
+    shared_root_evals += shared_calls;
     g_calls = 0;
+    shared_calls = 0;
   }
   /// Why a step failed: the solver's message and `local` (the largest weighted local errors).
   std::string failure_reason(const std::string& local) const {
@@ -66,8 +93,17 @@ static int sundials_rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
   auto* cb = static_cast<CallbackData*>(user);
   if (cb->error) return -1;
   try {
-    cb->sys->rhs(t, ConstVec(N_VGetArrayPointer(y), cb->n), Vec(N_VGetArrayPointer(ydot), cb->n),
-                 *cb->branch);
+    const double* yp = N_VGetArrayPointer(y);
+    if (cb->shared != nullptr) {
+      cb->kept.valid = false;
+      cb->shared->rhs(t, ConstVec(yp, cb->n), Vec(N_VGetArrayPointer(ydot), cb->n), *cb->branch);
+      cb->kept.t = t;
+      cb->kept.branch = *cb->branch;
+      std::copy(yp, yp + cb->n, cb->kept.y.begin());
+      cb->kept.valid = true;
+      return 0;
+    }
+    cb->sys->rhs(t, ConstVec(yp, cb->n), Vec(N_VGetArrayPointer(ydot), cb->n), *cb->branch);
     return 0;
   } catch (const OutOfModelRange& e) {
     // A trial state outside a model's range: the guard decides whether the solver retries.
@@ -84,8 +120,14 @@ static int sundials_roots(sunrealtype t, N_Vector y, sunrealtype* gout, void* us
   ++cb->g_calls;
   try {
     const auto& p = *cb->problem;
-    event_values(p, t, ConstVec(N_VGetArrayPointer(y), cb->n), *cb->branch,
-                 Vec(gout, p.state_events.size()));
+    const ConstVec yv(N_VGetArrayPointer(y), cb->n);
+    const Vec out(gout, p.state_events.size());
+    if (cb->at_kept(t, yv.data(), *cb->branch)) {  // the rhs was just evaluated here: exact reuse
+      ++cb->shared_calls;
+      cb->shared->events(t, yv, *cb->branch, out);
+      return 0;
+    }
+    event_values(p, t, yv, *cb->branch, out);
     return 0;
   } catch (...) {
     if (!cb->error) cb->error = std::current_exception();

@@ -77,6 +77,10 @@ class FlightEvents {
   void all(double t, ConstVec y, const Branch& b, Vec g) const {
     FlightPoint fp;
     sys_.evaluate_dynamics(t, y, b, fp);
+    at_point(fp, y, b, g);
+  }
+  /// The same from fp = evaluate_dynamics(t, y, b)'s flight point (SixDof::rhs_keeping_point).
+  void at_point(const FlightPoint& fp, ConstVec y, const Branch& b, Vec g) const {
     const MaxRates rates = max_rates(sys_, fp);
     const auto mode = static_cast<LaunchMode>(b.mode);
     const Vec3 r(y[S_.r_I], y[S_.r_I + 1], y[S_.r_I + 2]);  // = fp.r_I
@@ -91,6 +95,7 @@ class FlightEvents {
     g[kFloor] = fp.altitude_m - floor_m_;
     for (std::size_t k = 0; k < kinks_.size(); ++k) g[kCount + k] = fp.aero.mach - kinks_[k];
   }
+  const SixDof& system() const noexcept { return sys_; }
 
  private:
   const SixDof& sys_;
@@ -98,6 +103,21 @@ class FlightEvents {
   LaunchSpec launch_;
   double alt_stop_m_, ceiling_m_, floor_m_;
   std::vector<double> kinks_;
+};
+
+/// The rhs keeping its flight point, and the flight events from it (SharedEvaluation): ARKODE's
+/// root functions at a step's end follow its rhs there without a second flight-point evaluation.
+class SharedFlightPoint final : public SharedEvaluation {
+ public:
+  explicit SharedFlightPoint(std::shared_ptr<const FlightEvents> ev) : ev_(std::move(ev)) {}
+  void rhs(double t, ConstVec y, Vec ydot, const Branch& b) override {
+    ev_->system().rhs_keeping_point(t, y, ydot, b, fp_);
+  }
+  void events(double, ConstVec y, const Branch& b, Vec out) const override { ev_->at_point(fp_, y, b, out); }
+
+ private:
+  std::shared_ptr<const FlightEvents> ev_;
+  FlightPoint fp_;
 };
 
 const char* atmosphere_name(const Vehicle& v) {
@@ -249,6 +269,7 @@ Problem make_problem(const SixDof& sys, double sample_dt, const KinkSettings& ki
   for (std::size_t k = 0; k < ev->kinks().size(); ++k)  // Mach-table kinks: silent restarts
     p.state_events.push_back({"", Direction::Either, one(FlightEvents::kCount + k), false, {}, true});
   p.g_all = [ev](double t, ConstVec y, const Branch& b, Vec out) { ev->all(t, y, b, out); };
+  p.shared_evaluation = [ev]() -> std::unique_ptr<SharedEvaluation> { return std::make_unique<SharedFlightPoint>(ev); };
   return p;
 }
 

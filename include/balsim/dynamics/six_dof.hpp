@@ -134,6 +134,12 @@ class SixDof final : public OdeSystem {
   /// functions' form; every other member equals evaluate()'s bit for bit).
   void evaluate_dynamics(double t, ConstVec y, const Branch& branch, FlightPoint& fp) const;
 
+  /// rhs() that also keeps its flight point: ydot is rhs()'s bit for bit (with the same checks and
+  /// exceptions), fp is evaluate_dynamics()'s at the same point bit for bit (every member the
+  /// event functions read). For an integrator that evaluates the rhs and then the event
+  /// functions at one point (Problem::shared_evaluation, docs/integrators.md).
+  void rhs_keeping_point(double t, ConstVec y, Vec ydot, const Branch& branch, FlightPoint& fp) const;
+
   /// The same with mass properties, thrust and flows taken from `terms` instead of being
   /// computed at (t, y), and its aerodynamic and non-rolling choices. A null mass, thrust or
   /// flow pointer is a std::invalid_argument.
@@ -157,9 +163,10 @@ class SixDof final : public OdeSystem {
   /// InputError unless the launch state lies inside every model's range and gives a finite
   /// derivative: launch.altitude_m in the atmosphere's flight range, finite forces at t = 0.
   void check_launch_state() const;
-  /// rhs_only: output-only quantities (fp.euler) are skipped (rhs(), evaluate_dynamics()).
+  /// rhs_only: output-only quantities (fp.euler) are skipped (rhs(), evaluate_dynamics());
+  /// keep_point: with ydot, the flight point is still completed as evaluate_dynamics()'s.
   void evaluate_impl(double t, ConstVec y, const Branch& branch, FlightPoint& fp, Vec ydot,
-                     const SuppliedTerms* supplied, bool rhs_only = false) const;
+                     const SuppliedTerms* supplied, bool rhs_only = false, bool keep_point = false) const;
   /// True when the forces, moments and `ydot` are finite, in one sum (or, rarely, when a sum
   /// of finite terms overflows); src/dynamics/six_dof_finite.cpp.
   static bool finite_terms(const FlightPoint& fp, ConstVec ydot) noexcept;

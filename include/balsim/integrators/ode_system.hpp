@@ -20,6 +20,7 @@
 #include <cstddef>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <span>
 #include <string>
 #include <vector>
@@ -105,6 +106,24 @@ struct RunBudget {
 };
 inline constexpr const char* kRunLimitMessage = "run limit: ";
 
+/// Optional, per run: the rhs and the state events at one point from one evaluation. ARKODE's
+/// ERKStep evaluates f(t_{n+1}, y_{n+1}) at each step's end (the next step's first stage, the
+/// Hermite interpolant's end slope) and then the root functions at that same point; an object
+/// of this kind computes the rhs and keeps the evaluation, so that the event values there need
+/// no second one (docs/integrators.md, "One evaluation at the step end"). Stateful: the
+/// integrator creates one per run (Problem::shared_evaluation) and decides, by bitwise equality
+/// of (t, y, branch) with the last successful rhs(), when events() may stand in for g_all.
+class SharedEvaluation {
+ public:
+  virtual ~SharedEvaluation() = default;
+  /// ydot = system->rhs(t, y, ydot, branch) bit for bit, with the same exceptions; keeps the
+  /// evaluation (valid only when it returns).
+  virtual void rhs(double t, ConstVec y, Vec ydot, const Branch& branch) = 0;
+  /// out = event_values(t, y, branch) bit for bit, where (t, y, branch) are bitwise those of the
+  /// last rhs() that returned.
+  virtual void events(double t, ConstVec y, const Branch& branch, Vec out) const = 0;
+};
+
 struct Problem {
   const OdeSystem* system = nullptr;
   std::vector<double> y0;
@@ -119,6 +138,9 @@ struct Problem {
   /// so that integrators, which always need all of them at once, do that work once. Integrators
   /// call `event_values`; `validate_problem` checks the identity at (t0, y0).
   std::function<void(double t, ConstVec y, const Branch& branch, Vec out)> g_all;
+  /// Optional: a new SharedEvaluation for one run (ERKStep uses it unless
+  /// ErkSettings::share_step_end is false; the other integrators do not).
+  std::function<std::unique_ptr<SharedEvaluation>()> shared_evaluation;
   double sample_dt = 0.0;               ///< output grid t0 + k·sample_dt (0 → no samples)
   /// For fixed-step methods: is any motor burning on the step that starts at t
   /// (picks dt_burn vs dt_coast). Empty → always the coast step.
@@ -148,6 +170,8 @@ struct SolverStats {
   long nonlinear_iterations = 0;
   long nonlinear_convergence_failures = 0;
   long root_evals = 0;    ///< evaluations of the state events at one (t, y) (CVODE's nge)
+  /// Of root_evals: those served by the rhs evaluation at the same point (SharedEvaluation)
+  long shared_root_evals = 0;
   long restarts = 0;      ///< stops at discontinuities / events followed by re-initialisation
   double wall_time_s = 0.0;
   double max_projection = 0.0;  ///< largest correction applied by OdeSystem::project

@@ -85,6 +85,9 @@ struct ErkSettings {
   double max_growth = 0.0;        ///< ERKStepSetMaxGrowth, > 1; 0 → default (20)
   double max_efail_growth = 0.0;  ///< ERKStepSetMaxEFailGrowth, in (0, 1]; 0 → default (0.3)
   bool stock_vector_kernels = false;  ///< as CvodeSettings::stock_vector_kernels
+  /// The event functions at a step's end from the rhs evaluation ERKStep makes there
+  /// (Problem::shared_evaluation; exact, bit for bit). false: evaluated on their own.
+  bool share_step_end = true;
   bool operator==(const ErkSettings&) const = default;
 };
 
