@@ -30,8 +30,11 @@
 //   process so far), flights/s (items_per_second).
 //
 // One flight for profilers:  bench_balsim --one-flight=robot9 [--formulation=general]
-//   [--rtol=1e-10 | --rk4=0.01,0.002] [--repeat=N] [--no-recorder] [--stock-kernels]
+//   [--rtol=1e-10 | --rk4=0.01,0.002 | --erk-dispersion [--unshared]] [--repeat=N]
+//   [--no-recorder] [--no-rows] [--stock-kernels]
 //   [--dump=FILE]   (FILE: every trajectory row, %.17g: for bitwise before/after comparisons)
+//   --erk-dispersion: ERK at `--accuracy dispersion`; --unshared: ErkSettings::share_step_end
+//   false; --no-rows: RunOptions::record_rows false (the solver time bench_accuracy measures)
 //   valgrind --tool=callgrind --toggle-collect='balsim::integrate_cvode*'
 //       build/bench/bench_balsim --one-flight=robot9 --no-recorder
 // Instructions per rhs (callgrind, repeatable under load): bench_balsim --rhs-replay=robot9
@@ -56,7 +59,9 @@
 
 #include "balsim/dynamics/six_dof.hpp"
 #include "balsim/error.hpp"
+#include "balsim/integrators/accuracy.hpp"
 #include "balsim/integrators/cvode_integrator.hpp"
+#include "balsim/integrators/erk_integrator.hpp"
 #include "balsim/integrators/rk4_integrator.hpp"
 #include "balsim/io/vehicle_loader.hpp"
 #include "balsim/physics/aerodynamics.hpp"
@@ -286,6 +291,7 @@ void set_stats(benchmark::State& st, const SolverStats& s) {
   st.counters["etf"] = static_cast<double>(s.error_test_failures);
   st.counters["ncf"] = static_cast<double>(s.nonlinear_convergence_failures);
   st.counters["nni"] = static_cast<double>(s.nonlinear_iterations);
+  st.counters["gevals_shared"] = static_cast<double>(s.shared_root_evals);
   st.counters["gevals"] = static_cast<double>(s.root_evals);
   st.counters["restarts"] = static_cast<double>(s.restarts);
 }
@@ -430,6 +436,8 @@ struct FlightSpec {
   double rtol = 1e-10;
   double dt_coast = 0.0, dt_burn = 0.0;
   bool stock = false;  ///< SUNDIALS' own vector kernels
+  bool dispersion = false;  ///< erk: the `--accuracy dispersion` preset (Cash–Karp 5(4), rtol 1e-5 × G)
+  bool share_step_end = true;  ///< erk: ErkSettings::share_step_end
 };
 
 RunOptions run_options(const FlightSpec& f) {
@@ -439,6 +447,8 @@ RunOptions run_options(const FlightSpec& f) {
   set_stock_kernels(o.cvode, f.stock);
   o.rk4.dt_coast = f.dt_coast;
   o.rk4.dt_burn = f.dt_burn;
+  if (f.dispersion) apply_accuracy(*accuracy_preset("dispersion"), o.cvode, o.erk);
+  o.erk.share_step_end = f.share_step_end;
   return o;
 }
 
@@ -558,6 +568,18 @@ void register_all() {
           ->Unit(benchmark::kMicrosecond);
     }
   }
+  // ERK at the dispersion preset, with and without the step end's shared evaluation
+  // (ErkSettings::share_step_end, docs/performance.md §10).
+  for (const auto& v : vehicles)
+    for (bool share : {true, false}) {
+      FlightSpec f;
+      f.kind = IntegratorKind::Erk;
+      f.dispersion = true;
+      f.share_step_end = share;
+      benchmark::RegisterBenchmark(("flight/erk/" + v + "/dispersion" + (share ? "" : "/unshared")).c_str(),
+                                   bm_flight, Config{v, std::nullopt, AttitudeRep::Quaternion}, f)
+          ->Unit(benchmark::kMicrosecond);
+    }
   // The spinning axisymmetric vehicles in every formulation they allow (rtol 1e-10).
   for (const char* v : {"mk66", "crv7_bats"})
     for (Formulation fm : {Formulation::General, Formulation::Axisymmetric, Formulation::Nonrolling}) {
@@ -595,6 +617,7 @@ int one_flight(int argc, char** argv) {
   FlightSpec f;
   int repeat = 1;
   bool recorder = true;
+  bool rows = true;  ///< --no-rows: RunOptions::record_rows = false (the benchmarks' solver time)
   std::string dump;  ///< file for the trajectory table (every row, %.17g), for bitwise comparisons
   for (int i = 1; i < argc; ++i) {
     const char* r = nullptr;
@@ -608,6 +631,11 @@ int one_flight(int argc, char** argv) {
     } else if (starts(argv[i], "--repeat=", &r)) repeat = std::atoi(r);
     else if (std::strcmp(argv[i], "--no-recorder") == 0) recorder = false;
     else if (std::strcmp(argv[i], "--stock-kernels") == 0) f.stock = true;
+    else if (std::strcmp(argv[i], "--erk-dispersion") == 0) {
+      f.kind = IntegratorKind::Erk;
+      f.dispersion = true;
+    } else if (std::strcmp(argv[i], "--unshared") == 0) f.share_step_end = false;
+    else if (std::strcmp(argv[i], "--no-rows") == 0) rows = false;
     else if (starts(argv[i], "--dump=", &r)) dump = r;
     else {
       std::fprintf(stderr, "unknown argument %s\n", argv[i]);
@@ -615,7 +643,8 @@ int one_flight(int argc, char** argv) {
     }
   }
   const SixDof sys(make_vehicle(c));
-  const RunOptions opt = run_options(f);
+  RunOptions opt = run_options(f);
+  opt.record_rows = rows;
   IntegrationResult res;
   const auto t0 = std::chrono::steady_clock::now();
   for (int k = 0; k < repeat; ++k) {
@@ -635,14 +664,19 @@ int one_flight(int argc, char** argv) {
     } else {
       const Problem p = make_problem(sys, 0.0);
       Rk4Settings rk = opt.rk4;
-      res = f.kind == IntegratorKind::Cvode ? integrate_cvode(p, opt.cvode, {}) : integrate_rk4(p, rk, {});
+      res = f.kind == IntegratorKind::Cvode ? integrate_cvode(p, opt.cvode, {})
+            : f.kind == IntegratorKind::Erk   ? integrate_erk(p, opt.erk, {})
+                                              : integrate_rk4(p, rk, {});
     }
   }
   const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / repeat;
   const auto& s = res.stats;
   std::printf("%s %s: t_final %.6f s, %.1f us/flight, steps %ld, rhs %ld, etf %ld, ncf %ld, nni %ld, "
               "gevals %ld, restarts %ld\n",
-              c.label().c_str(), f.kind == IntegratorKind::Cvode ? ("cvode rtol " + fmt_g(f.rtol)).c_str() : "rk4",
+              c.label().c_str(),
+              f.kind == IntegratorKind::Cvode ? ("cvode rtol " + fmt_g(f.rtol)).c_str()
+              : f.kind == IntegratorKind::Erk ? (f.share_step_end ? "erk dispersion" : "erk dispersion unshared")
+                                              : "rk4",
               res.t_final, dt * 1e6, s.steps, s.rhs_evals, s.error_test_failures,
               s.nonlinear_convergence_failures, s.nonlinear_iterations, s.root_evals, s.restarts);
   std::printf("y_final:");

@@ -96,9 +96,27 @@ int linear_combination(int nvec, Real* c, N_Vector* X, N_Vector z) {
     return 0;
   }
   map1(n, data(X[0]), zd, [a = c[0]](Real u) { return a * u; });
-  for (int j = 1; j < nvec; ++j) {
+  // Up to four X_j per pass over z: z_i = c_{j+1} x_{j+1,i} + (c_j x_{j,i} + z_i) is the same
+  // operations in the same order as two passes (no contraction: -ffp-contract=off), with z
+  // loaded and stored once (ERKStep's stages and solutions: 2–7 vectors per call).
+  Real* __restrict zr = zd;
+  int j = 1;
+  for (; j + 3 < nvec; j += 4) {
+    const Real* __restrict x0 = data(X[j]);
+    const Real* __restrict x1 = data(X[j + 1]);
+    const Real* __restrict x2 = data(X[j + 2]);
+    const Real* __restrict x3 = data(X[j + 3]);
+    const Real a0 = c[j], a1 = c[j + 1], a2 = c[j + 2], a3 = c[j + 3];
+    for (Index i = 0; i < n; ++i) zr[i] = a3 * x3[i] + (a2 * x2[i] + (a1 * x1[i] + (a0 * x0[i] + zr[i])));
+  }
+  for (; j + 1 < nvec; j += 2) {
+    const Real* __restrict x0 = data(X[j]);
+    const Real* __restrict x1 = data(X[j + 1]);
+    const Real a0 = c[j], a1 = c[j + 1];
+    for (Index i = 0; i < n; ++i) zr[i] = a1 * x1[i] + (a0 * x0[i] + zr[i]);
+  }
+  for (; j < nvec; ++j) {
     const Real* __restrict xj = data(X[j]);
-    Real* __restrict zr = zd;
     const Real a = c[j];
     for (Index i = 0; i < n; ++i) zr[i] = a * xj[i] + zr[i];
   }
