@@ -83,6 +83,11 @@ struct CallbackData {
   }
 };
 
+/// The data of a callback's vector: every vector the steppers hand to CVODE and ARKODE is serial
+/// (N_VNew_Serial and its clones), so NV_DATA_S reads it without N_VGetArrayPointer's call
+/// through the ops table (two per rhs call: ≈ 1 % of an ERK flight).
+inline double* serial_data(N_Vector v) noexcept { return NV_DATA_S(v); }
+
 extern "C" {
 // After a callback has thrown, every later call fails at once without calling user code.
 // This "sticky" failure matters: CVODE 6.4 treats an rhs failure inside the nonlinear
@@ -93,17 +98,17 @@ static int sundials_rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
   auto* cb = static_cast<CallbackData*>(user);
   if (cb->error) return -1;
   try {
-    const double* yp = N_VGetArrayPointer(y);
+    const double* yp = serial_data(y);
     if (cb->shared != nullptr) {
       cb->kept.valid = false;
-      cb->shared->rhs(t, ConstVec(yp, cb->n), Vec(N_VGetArrayPointer(ydot), cb->n), *cb->branch);
+      cb->shared->rhs(t, ConstVec(yp, cb->n), Vec(serial_data(ydot), cb->n), *cb->branch);
       cb->kept.t = t;
       cb->kept.branch = *cb->branch;
       std::copy(yp, yp + cb->n, cb->kept.y.begin());
       cb->kept.valid = true;
       return 0;
     }
-    cb->sys->rhs(t, ConstVec(yp, cb->n), Vec(N_VGetArrayPointer(ydot), cb->n), *cb->branch);
+    cb->sys->rhs(t, ConstVec(yp, cb->n), Vec(serial_data(ydot), cb->n), *cb->branch);
     return 0;
   } catch (const OutOfModelRange& e) {
     // A trial state outside a model's range: the guard decides whether the solver retries.
@@ -120,7 +125,7 @@ static int sundials_roots(sunrealtype t, N_Vector y, sunrealtype* gout, void* us
   ++cb->g_calls;
   try {
     const auto& p = *cb->problem;
-    const ConstVec yv(N_VGetArrayPointer(y), cb->n);
+    const ConstVec yv(serial_data(y), cb->n);
     const Vec out(gout, p.state_events.size());
     if (cb->at_kept(t, yv.data(), *cb->branch)) {  // the rhs was just evaluated here: exact reuse
       ++cb->shared_calls;
