@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstring>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -82,6 +83,33 @@ BOOST_AUTO_TEST_CASE(toy_event_from_the_kept_point_is_the_event_without_it) {
       BOOST_TEST(b.stats.shared_root_evals == 0);
     }
   }
+}
+
+BOOST_AUTO_TEST_CASE(a_shared_evaluation_that_is_not_the_rhs_and_events_is_rejected) {
+  // Checked at (t0, y0) when the run starts (as Problem::g_all is): a rhs or events() that differ
+  // from the system's rhs or the state events are a std::invalid_argument, not a silent change.
+  struct OffRhs final : SharedEvaluation {
+    void rhs(double, ConstVec y, Vec ydot, const Branch&) override { ydot[0] = -y[0] * (1.0 + 1e-16 * 4); }
+    void events(double, ConstVec y, const Branch&, Vec out) const override { out[0] = y[0] - 0.5; }
+  };
+  struct OffEvents final : SharedEvaluation {
+    void rhs(double, ConstVec y, Vec ydot, const Branch&) override { ydot[0] = -y[0]; }
+    void events(double, ConstVec y, const Branch&, Vec out) const override { out[0] = y[0] - 0.25; }
+  };
+  toys::Decay sys;
+  Problem p;
+  p.system = &sys;
+  p.y0 = {1.0};
+  p.t_end = 1.0;
+  p.state_events.push_back({"half", Direction::Falling, [](double, ConstVec y, const Branch&) { return y[0] - 0.5; },
+                            true, {}});
+  p.shared_evaluation = [] { return std::make_unique<OffRhs>(); };
+  BOOST_CHECK_THROW(integrate_erk(p, ErkSettings{}, {}), std::invalid_argument);
+  p.shared_evaluation = [] { return std::make_unique<OffEvents>(); };
+  BOOST_CHECK_THROW(integrate_erk(p, ErkSettings{}, {}), std::invalid_argument);
+  ErkSettings off;
+  off.share_step_end = false;  // not used: nothing to check
+  BOOST_TEST(integrate_erk(p, off, {}).status == Status::TerminalEvent);
 }
 
 BOOST_AUTO_TEST_CASE(vehicle_files_are_byte_identical_with_and_without_the_shared_step_end) {

@@ -132,7 +132,10 @@ class ErkStepper final : public Stepper {
   void start(double t0, ConstVec y0) override {
     // The step end's rhs serves the root functions there (SharedEvaluation): one per run.
     shared_.reset();
-    if (s_.share_step_end && problem_->shared_evaluation) shared_ = problem_->shared_evaluation();
+    if (s_.share_step_end && problem_->shared_evaluation) {
+      shared_ = problem_->shared_evaluation();
+      if (shared_) validate_shared_evaluation(*problem_, *shared_, check_);
+    }
     cb_.attach(*problem_, *branch_, *guard_, shared_.get());
     cb_.error = nullptr;
     cb_.message.clear();
@@ -308,6 +311,7 @@ class ErkStepper final : public Stepper {
 
   ErkSettings s_;
   std::unique_ptr<SharedEvaluation> shared_;  ///< this run's (null: none); before cb_, which points to it
+  std::vector<double> check_;                  ///< validate_shared_evaluation's buffer
   CallbackData cb_;
   double t_ = 0.0, last_good_t_ = 0.0;
   long steps_since_reset_ = 0;

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <numeric>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 #include <utility>
@@ -39,6 +40,23 @@ void validate_problem(const Problem& p) {
   for (const auto& e : p.time_events)
     if (!std::isfinite(e.t))
       throw std::invalid_argument("integrator: time event '" + e.name + "' at non-finite t");
+}
+
+void validate_shared_evaluation(const Problem& p, SharedEvaluation& s, std::vector<double>& scratch) {
+  Branch b;
+  b.mode = p.mode0;
+  const std::size_t n = p.y0.size(), m = p.state_events.size();
+  scratch.resize(2 * (n + m));
+  const Vec a(scratch.data(), n), c(scratch.data() + n, n);
+  const Vec ga(scratch.data() + 2 * n, m), gc(scratch.data() + 2 * n + m, m);
+  p.system->rhs(p.t0, p.y0, a, b);
+  s.rhs(p.t0, p.y0, c, b);
+  event_values(p, p.t0, p.y0, b, ga);
+  s.events(p.t0, p.y0, b, gc);
+  const auto same = [](Vec x, Vec y) { return std::memcmp(x.data(), y.data(), x.size() * sizeof(double)) == 0; };
+  if (!same(a, c)) throw std::invalid_argument("integrator: Problem::shared_evaluation's rhs differs from the system's at t0");
+  if (!same(ga, gc))
+    throw std::invalid_argument("integrator: Problem::shared_evaluation's events differ from the state events at t0");
 }
 
 void absolute_tolerance(const Problem& p, double atol, const std::optional<AbsTolGroups>& groups,

@@ -17,6 +17,10 @@ namespace balsim::detail {
 /// Throws std::invalid_argument if the problem is malformed (null system, y0 size,
 /// non-finite or reversed times, negative sample_dt, an event without g).
 void validate_problem(const Problem& p);
+/// A run's SharedEvaluation (Problem::shared_evaluation) must be the rhs and g_all bit for bit:
+/// checked once at (t0, y0) on mode0, as validate_problem checks g_all (std::invalid_argument).
+/// `scratch`: the caller's buffer (grown once, so that a reused stepper allocates nothing).
+void validate_shared_evaluation(const Problem& p, SharedEvaluation& s, std::vector<double>& scratch);
 
 /// The absolute tolerances of a run: `uniform` when one number serves every component (no
 /// groups, or groups that are all equal: then exactly that value), else one per component in
