@@ -71,3 +71,8 @@ set_tests_properties(listing1983_parity PROPERTIES LABELS unit TIMEOUT 300)
 add_test(NAME listing1983_intpl_hint
          COMMAND bash -c "LISTING_EXE=${CMAKE_CURRENT_BINARY_DIR}/balsim1983 bash ${CMAKE_SOURCE_DIR}/scripts/listing1983.sh --hint $(for d in ${BALSIM_LISTING_DECKS}; do printf '%s ' ${CMAKE_SOURCE_DIR}/tests/fixtures/$d.dat; done) --differ ${CMAKE_SOURCE_DIR}/tests/fixtures/thrust_late_start.dat")
 set_tests_properties(listing1983_intpl_hint PROPERTIES LABELS unit TIMEOUT 120)
+# test_flight_allocations replaces operator new to count allocations; -rdynamic (ENABLE_EXPORTS)
+# names the frames of BALSIM_ALLOC_TRACE=1's stacks.
+if(TARGET test_flight_allocations)
+  set_target_properties(test_flight_allocations PROPERTIES ENABLE_EXPORTS ON)
+endif()

@@ -35,11 +35,30 @@ SixDof::SixDof(const Vehicle& v)
       earth_(v.earth, v.gravity, v.launch),
       wind_(v.wind, v.listing),
       aero_(v.aero, v.listing) {
+  build();
+}
+
+void SixDof::assign(const Vehicle& v) {
+  // The constructor's steps in its order (the same checks, so the same error for a bad
+  // vehicle), each model rebuilt into its own storage; copy-assignment reuses the vectors'.
+  vehicle_ = v;
+  layout_ = StateLayout::make(vehicle_.sim.attitude, vehicle_.sim.formulation, vehicle_.stages.size());
+  atmosphere_.assign(vehicle_.atmosphere, vehicle_.listing);
+  gravity_ = Gravity(vehicle_.gravity);
+  earth_ = Earth(vehicle_.earth, vehicle_.gravity, vehicle_.launch);
+  wind_.assign(vehicle_.wind, vehicle_.listing);
+  aero_.assign(vehicle_.aero, vehicle_.listing);
+  build();
+}
+
+void SixDof::build() {
   validate(vehicle_);
   if (vehicle_.stages.size() > kMaxStages)
     throw InputError("stages", "at most " + std::to_string(kMaxStages) + " stages (A1.2 item 54)");
-  mass_ = std::make_unique<MassModel>(vehicle_);
-  propulsion_ = std::make_unique<Propulsion>(vehicle_);
+  if (mass_) mass_->assign(vehicle_);
+  else mass_ = std::make_unique<MassModel>(vehicle_);
+  if (propulsion_) propulsion_->assign(vehicle_);
+  else propulsion_ = std::make_unique<Propulsion>(vehicle_);
   if (vehicle_.sim.formulation == Formulation::Nonrolling && !mass_->is_axisymmetric(1e-9))
     throw InputError("simulation.formulation",
                      "'nonrolling' (F_B', NOROL = 1) needs axisymmetric mass and inertia (A1.4.4): "
@@ -61,8 +80,9 @@ void SixDof::check_launch_state() const {
                          " atmosphere's flight range [" + message_number(lo) + ", " + message_number(hi) + ") m");
   // Absurd but finite speeds or rates (e.g. 1e308) overflow the forces: the launch state must
   // give a finite derivative. Name the largest launch speed or rate as the likely cause.
-  const std::vector<double> y = initial_state();
-  std::vector<double> yd(y.size());
+  std::array<double, kMaxStateSize> y_buf, yd_buf;
+  const Vec y(y_buf.data(), layout_.size), yd(yd_buf.data(), layout_.size);
+  initial_state(y);
   FlightPoint fp;
   Branch b;
   b.mode = static_cast<int>(LaunchMode::Free);  // unconstrained: the rail must not hide an overflow
@@ -92,8 +112,15 @@ void SixDof::check_launch_state() const {
 }
 
 std::vector<double> SixDof::initial_state() const {
+  std::vector<double> y(layout_.size);
+  initial_state(y);
+  return y;
+}
+
+void SixDof::initial_state(Vec y) const {
+  if (y.size() != layout_.size) throw std::invalid_argument("SixDof::initial_state: y.size() != size()");
   const auto& L = vehicle_.launch;
-  std::vector<double> y(layout_.size, 0.0);
+  std::fill(y.begin(), y.end(), 0.0);
   y[layout_.r_I + 0] = L.x0_m;
   y[layout_.r_I + 1] = L.y0_m;
   y[layout_.r_I + 2] = 0.0;
@@ -120,13 +147,14 @@ std::vector<double> SixDof::initial_state() const {
     const auto& st = vehicle_.stages[i];
     y[layout_.m_prop + i] = vehicle_.motor_types[st.motor_type].propellant_mass_kg * st.motor_count;
   }
-  return y;
 }
 
 LaunchMode SixDof::initial_mode() const {
   if (vehicle_.launch.rail_length_m <= 0.0) return LaunchMode::Free;
   FlightPoint fp;
-  const auto y = initial_state();
+  std::array<double, kMaxStateSize> y_buf;
+  const Vec y(y_buf.data(), layout_.size);
+  initial_state(y);
   Branch b;
   b.mode = static_cast<int>(LaunchMode::Held);
   evaluate(0.0, y, b, fp);

@@ -42,12 +42,31 @@ bool strictly_beyond(Direction d, double g) noexcept {
   return false;
 }
 
+/// Event hits a driver workspace makes room for at its first run (a flight records 10–30),
+/// and the name length each has room for ("propellant_exhausted:" and a 26-character name).
+constexpr std::size_t kPreparedEvents = 64, kEventNameRoom = 48;
+
+/// What the run functions return once the result is complete (in Driver::res_).
+struct Finished {};
+
 class Driver {
  public:
-  Driver(const Problem& p, Stepper& st, const Recorder& rec, DriverWorkspace* ws)
-      : p_(p), st_(st), n_(p.y0.size()), m_(p.state_events.size()), out_(rec, res_.events),
-        grid_(p.t0, p.t_end, p.sample_dt), ws_(ws) {
+  Driver(const Problem& p, Stepper& st, const Recorder& rec, DriverWorkspace* ws, IntegrationResult& out)
+      : p_(p), st_(st), n_(p.y0.size()), m_(p.state_events.size()), res_(out),
+        out_(rec, res_.events, buf_.spare_hits, buf_.last_y), grid_(p.t0, p.t_end, p.sample_dt), ws_(ws) {
     lend();  // the workspace's storage (if any), then every buffer filled as for a fresh run
+    // The result starts as a fresh one, on the storage `out` brings (message, y_final, hits).
+    res_.status = Status::Ok;
+    res_.message.clear();
+    res_.t_final = 0.0;
+    res_.y_final.clear();
+    res_.mode_final = 0;
+    buf_.spare_hits.recycle(res_.events);
+    buf_.spare_hits.prepare(res_.events, kPreparedEvents, [this](EventHit& h) {
+      h.name.reserve(kEventNameRoom);
+      h.y.reserve(n_);
+    });
+    res_.stats = SolverStats{};
     sorted_time_events(p, buf_.time_events);
     buf_.y_good.assign(n_, 0.0);
     buf_.g_lo.assign(m_, 0.0);
@@ -62,13 +81,19 @@ class Driver {
     buf_.items.clear();
     buf_.pending_time.clear();
     buf_.zero_fire.clear();
+    // Their most per step (samples aside): each state event once, each time event once — so
+    // that a run on a workspace does not grow them step by step (no allocation mid-run).
+    buf_.crossings.reserve(m_);
+    buf_.zero_fire.reserve(m_);
+    buf_.pending_time.reserve(buf_.time_events.size());
+    buf_.items.reserve(m_ + buf_.time_events.size());
     branch_.mode = p.mode0;
     st_.bind(p, branch_, res_.stats, guard_);
   }
   ~Driver() { lend(); }  // swaps the buffers back
   Driver(const Driver&) = delete;
   Driver& operator=(const Driver&) = delete;
-  IntegrationResult run();
+  Finished run();
 
  private:
   enum class Next { Continue, SegmentEnd, Terminal, Done };
@@ -113,25 +138,25 @@ class Driver {
     }
   }
   Vec event_state(std::size_t i) { return Vec(buf_.y_ev.data() + i * n_, n_); }
-  IntegrationResult finish(Status s, std::string message, ConstVec y);
+  Finished finish(Status s, std::string message, ConstVec y);
   /// The one ending of a run whose step from t_step left a model's range, for every stepper:
   /// status SolverFailure with a step_left_model_range() message (status model_range in a
   /// flight), on the state (t_, y).
-  IntegrationResult left_model_range(double t_step, const std::string& why, ConstVec y) {
+  Finished left_model_range(double t_step, const std::string& why, ConstVec y) {
     return finish(Status::SolverFailure, step_left_model_range(st_.name(), t_step, why), y);
   }
-  IntegrationResult run_steps(std::vector<double>& y0);
+  Finished run_steps(std::vector<double>& y0);
   /// Which bound of p_.budget the run has reached after its latest step ("" if none).
   std::string over_budget();
 
   const Problem& p_;
   Stepper& st_;
   std::size_t n_, m_;
-  IntegrationResult res_;
-  Emitter out_;
   /// The run's buffers (time events sorted; values at the step's ends; per-event state). Owned
   /// here, or a DriverWorkspace's storage lent for the run (lend()).
   DriverWorkspace buf_;
+  IntegrationResult& res_;  ///< the caller's result, filled in place
+  Emitter out_;
   std::size_t ti_ = 0;  ///< first time event not yet processed
   SampleGrid grid_;
   Branch branch_;
@@ -392,7 +417,7 @@ Driver::Next Driver::after_step(const StepResult& r, bool null_step) {
   return Next::Continue;
 }
 
-IntegrationResult Driver::finish(Status s, std::string message, ConstVec y) {
+Finished Driver::finish(Status s, std::string message, ConstVec y) {
   st_.harvest();
   out_.record(RecordKind::Final, t_, y, branch_.mode);
   res_.status = s;
@@ -401,7 +426,7 @@ IntegrationResult Driver::finish(Status s, std::string message, ConstVec y) {
   res_.y_final.assign(y.begin(), y.end());
   res_.mode_final = branch_.mode;
   res_.stats.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0_).count();
-  return std::move(res_);
+  return {};
 }
 
 std::string Driver::over_budget() {
@@ -418,7 +443,7 @@ std::string Driver::over_budget() {
   return {};
 }
 
-IntegrationResult Driver::run_steps(std::vector<double>& y0) {
+Finished Driver::run_steps(std::vector<double>& y0) {
   st_.start(t_, y0);
   save_good();
   if (st_.finds_roots()) {
@@ -485,8 +510,9 @@ IntegrationResult Driver::run_steps(std::vector<double>& y0) {
   }
 }
 
-IntegrationResult Driver::run() {
-  std::vector<double> y0(p_.y0);
+Finished Driver::run() {
+  std::vector<double>& y0 = buf_.y0;
+  y0.assign(p_.y0.begin(), p_.y0.end());
   t_ = p_.t0;
   // The initial state and the time events at t0: recorded, then handlers, then projection.
   project(y0);
@@ -529,9 +555,15 @@ IntegrationResult Driver::run() {
 }  // namespace
 
 IntegrationResult drive(const Problem& p, Stepper& stepper, const Recorder& rec, DriverWorkspace* ws) {
+  IntegrationResult r;
+  drive(p, stepper, rec, ws, r);
+  return r;
+}
+
+void drive(const Problem& p, Stepper& stepper, const Recorder& rec, DriverWorkspace* ws, IntegrationResult& out) {
   validate_problem(p);
-  Driver d(p, stepper, rec, ws);
-  return d.run();
+  Driver d(p, stepper, rec, ws, out);
+  d.run();
 }
 
 }  // namespace balsim::detail

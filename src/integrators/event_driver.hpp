@@ -42,6 +42,7 @@
 #include <vector>
 
 #include "balsim/integrators/ode_system.hpp"
+#include "balsim/integrators/recycler.hpp"
 #include "stepper.hpp"
 
 namespace balsim::detail {
@@ -69,10 +70,16 @@ struct DriverWorkspace {
   std::vector<Item> items;
   std::vector<std::size_t> pending_time, zero_fire;
   std::vector<const TimeEvent*> time_events;
+  std::vector<double> y0;          ///< the run's initial state (after the time events at t0)
+  std::vector<double> last_y;      ///< the Emitter's latest state
+  Recycler<EventHit> spare_hits;   ///< the result's EventHits of the run before
 };
 
 /// Validates p, binds and runs the stepper over p, sending records to rec; `ws` (optional)
 /// lends its buffers to the run.
 IntegrationResult drive(const Problem& p, Stepper& stepper, const Recorder& rec, DriverWorkspace* ws = nullptr);
+/// The same into `out`, whose storage (message, y_final, the EventHits through ws's spares) is
+/// reused: with a workspace, a run like the one before allocates nothing here.
+void drive(const Problem& p, Stepper& stepper, const Recorder& rec, DriverWorkspace* ws, IntegrationResult& out);
 
 }  // namespace balsim::detail

@@ -1,6 +1,7 @@
 #include "integration_common.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <numeric>
 #include <cmath>
@@ -27,7 +28,10 @@ void validate_problem(const Problem& p) {
     // The batched form must be the individual g's, value for value: checked once, at the start.
     Branch b;
     b.mode = p.mode0;
-    std::vector<double> all(p.state_events.size());
+    std::array<double, 32> small;  // no allocation for up to 32 events (a flight has 9 + kinks)
+    std::vector<double> big;
+    if (p.state_events.size() > small.size()) big.resize(p.state_events.size());
+    const Vec all = big.empty() ? Vec(small.data(), p.state_events.size()) : Vec(big);
     event_values(p, p.t0, p.y0, b, all);
     for (std::size_t i = 0; i < all.size(); ++i) {
       const double gi = p.state_events[i].g(p.t0, p.y0, b);
@@ -100,7 +104,7 @@ double SampleGrid::next() const noexcept {
 void Emitter::remember(double t, ConstVec y, int mode) {
   if (!(t >= last_t_)) return;
   last_t_ = t;
-  last_y_.assign(y.begin(), y.end());
+  last_y_->assign(y.begin(), y.end());
   last_mode_ = mode;
 }
 
@@ -111,7 +115,14 @@ void Emitter::record(RecordKind kind, double t, ConstVec y, int mode, const Supp
 
 void Emitter::event(const std::string& name, double t, ConstVec y, int mode) {
   remember(t, y, mode);
-  hits_.push_back(EventHit{name, t, std::vector<double>(y.begin(), y.end())});
+  if (spare_ != nullptr) {  // into a recycled EventHit: its name and state keep their storage
+    EventHit& h = spare_->next(hits_);
+    h.name = name;
+    h.t = t;
+    h.y.assign(y.begin(), y.end());
+  } else {
+    hits_.push_back(EventHit{name, t, std::vector<double>(y.begin(), y.end())});
+  }
   if (rec_) rec_(Record{RecordKind::Event, t, y, mode, &name});
 }
 

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "balsim/integrators/ode_system.hpp"
+#include "balsim/integrators/recycler.hpp"
 
 namespace balsim::detail {
 
@@ -60,19 +61,26 @@ class SampleGrid {
 class Emitter {
  public:
   Emitter(const Recorder& rec, std::vector<EventHit>& hits) : rec_(rec), hits_(hits) {}
+  /// The same on storage kept between runs (IntegratorSession): `spare_hits` recycles the
+  /// EventHits (their names and states), `last_y` is the latest state's buffer.
+  Emitter(const Recorder& rec, std::vector<EventHit>& hits, Recycler<EventHit>& spare_hits,
+          std::vector<double>& last_y)
+      : rec_(rec), hits_(hits), spare_(&spare_hits), last_y_(&last_y) {}
   void record(RecordKind kind, double t, ConstVec y, int mode, const SuppliedTerms* held = nullptr);
   void event(const std::string& name, double t, ConstVec y, int mode);
   /// Time of the latest record or event sent (−∞ before the first).
   double last_t() const noexcept { return last_t_; }
-  const std::vector<double>& last_y() const noexcept { return last_y_; }
+  const std::vector<double>& last_y() const noexcept { return *last_y_; }
   int last_mode() const noexcept { return last_mode_; }
 
  private:
   void remember(double t, ConstVec y, int mode);
   const Recorder& rec_;
   std::vector<EventHit>& hits_;
+  Recycler<EventHit>* spare_ = nullptr;
   double last_t_ = -std::numeric_limits<double>::infinity();
-  std::vector<double> last_y_;
+  std::vector<double> own_last_y_;
+  std::vector<double>* last_y_ = &own_last_y_;
   int last_mode_ = 0;
 };
 

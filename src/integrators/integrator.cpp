@@ -80,6 +80,13 @@ IntegratorSession& IntegratorSession::operator=(IntegratorSession&&) noexcept = 
 long IntegratorSession::steppers_created() const noexcept { return impl_->created; }
 
 IntegrationResult IntegratorSession::integrate(const Problem& p, const IntegratorSettings& s, const Recorder& rec) {
+  IntegrationResult r;
+  integrate(p, s, rec, r);
+  return r;
+}
+
+void IntegratorSession::integrate(const Problem& p, const IntegratorSettings& s, const Recorder& rec,
+                                  IntegrationResult& out) {
   detail::validate_problem(p);
   Impl& m = *impl_;
   if (!m.stepper || !same_settings(m.settings, s)) {
@@ -94,7 +101,7 @@ IntegrationResult IntegratorSession::integrate(const Problem& p, const Integrato
     m.settings = s;
     ++m.created;
   }
-  return detail::drive(p, *m.stepper, rec, &m.workspace);
+  detail::drive(p, *m.stepper, rec, &m.workspace, out);
 }
 
 }  // namespace balsim

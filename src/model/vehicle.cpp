@@ -3,7 +3,11 @@
 // with motor types and stages addressed by index: "motors[0].isp_s", "stages[1].motor",
 // "aerodynamics.mach_table.rows[3]", "motors[0].thrust[2]". The YAML loader maps these
 // paths back to a line and column; for a Vehicle built in code they are the whole message.
+#include <array>
 #include <cmath>
+#include <initializer_list>
+#include <span>
+#include <type_traits>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -16,31 +20,56 @@ namespace {
 
 double deg(double rad) { return rad * (180.0 / std::numbers::pi); }
 
-[[noreturn]] void fail(const std::string& key, const std::string& problem) {
-  throw InputError(key, problem);
+// Key paths are built only when a check fails (validate() allocates nothing for a valid
+// vehicle: the dispersion runner validates every sample): a key is a string literal, or a
+// callable that returns the std::string.
+template <class K>
+std::string key_string(const K& key) {
+  if constexpr (std::is_invocable_v<const K&>) return key();
+  else return std::string(key);
 }
-void finite(const std::string& key, double v) {
+/// key + suffix, built on demand.
+template <class K>
+auto sub(const K& key, const char* suffix) {
+  return [&key, suffix] { return key_string(key) + suffix; };
+}
+/// key[i], built on demand.
+template <class K>
+auto key_at(const K& key, std::size_t i) {
+  return [&key, i] { return indexed_key(key_string(key), i); };
+}
+
+template <class K>
+[[noreturn]] void fail(const K& key, const std::string& problem) {
+  throw InputError(key_string(key), problem);
+}
+template <class K>
+void finite(const K& key, double v) {
   if (!std::isfinite(v)) fail(key, "got " + message_number(v) + "; expected a finite number");
 }
-void positive(const std::string& key, double v, const char* what) {
+template <class K>
+void positive(const K& key, double v, const char* what) {
   finite(key, v);
   if (!(v > 0)) fail(key, "got " + message_number(v) + "; expected " + what + " > 0");
 }
-void non_negative(const std::string& key, double v, const char* what) {
+template <class K>
+void non_negative(const K& key, double v, const char* what) {
   finite(key, v);
   if (!(v >= 0)) fail(key, "got " + message_number(v) + "; expected " + what + " >= 0");
 }
-void cylindrical(const std::string& key, const Cylindrical& c) {
-  finite(key + ".x_m", c.x_m);
-  non_negative(key + ".r_m", c.r_m, "a radius");
-  finite(key + ".phi_deg", c.phi_rad);
+template <class K>
+void cylindrical(const K& key, const Cylindrical& c) {
+  finite(sub(key, ".x_m"), c.x_m);
+  non_negative(sub(key, ".r_m"), c.r_m, "a radius");
+  finite(sub(key, ".phi_deg"), c.phi_rad);
 }
 
 /// x strictly increasing, every y finite; `row` names row i.
-void table_rows(const std::string& rows_key, const std::vector<double>& x,
-                const std::vector<const std::vector<double>*>& ys, const char* xname) {
+template <class K>
+void table_rows(const K& rows_key, const std::vector<double>& x,
+                std::span<const std::vector<double>* const> ys, const char* xname) {
   for (std::size_t i = 0; i < x.size(); ++i) {
-    const std::string key = indexed_key(rows_key, i);
+    const auto key = key_at(rows_key, i);
     finite(key, x[i]);
     for (const auto* y : ys) finite(key, (*y)[i]);
     if (i > 0 && !(x[i] > x[i - 1]))
@@ -48,8 +77,13 @@ void table_rows(const std::string& rows_key, const std::vector<double>& x,
                     message_number(x[i - 1]) + "; expected strictly increasing " + xname + " values");
   }
 }
+template <class K>
+void table_rows(const K& rows_key, const std::vector<double>& x,
+                std::initializer_list<const std::vector<double>*> ys, const char* xname) {
+  table_rows(rows_key, x, std::span<const std::vector<double>* const>(ys.begin(), ys.size()), xname);
+}
 
-void sizes_match(const std::string& key, std::size_t n, std::size_t m, const char* what) {
+void sizes_match(const char* key, std::size_t n, std::size_t m, const char* what) {
   if (n != m)
     fail(key, std::string(what) + " has " + std::to_string(m) + " values for " +
                   std::to_string(n) + " rows; expected one per row");
@@ -58,7 +92,7 @@ void sizes_match(const std::string& key, std::size_t n, std::size_t m, const cha
 void check_aero(const AeroSpec& a) {
   positive("aerodynamics.reference_diameter_m", a.ref_diameter_m, "a diameter");
   positive("aerodynamics.reference_area_m2", a.ref_area_m2, "an area");
-  const std::string t = "aerodynamics.mach_table";
+  const char* t = "aerodynamics.mach_table";
   const std::size_t n = a.mach.size();
   if (n < 2)
     fail(t, "has " + std::to_string(n) + " rows; expected at least 2 Mach numbers");
@@ -66,13 +100,13 @@ void check_aero(const AeroSpec& a) {
   sizes_match(t, n, a.cn_alpha.size(), "cn_alpha");
   sizes_match(t, n, a.xcp_m.size(), "xcp_m");
   if (!a.cn_beta.empty()) sizes_match(t, n, a.cn_beta.size(), "cn_beta");
-  std::vector<const std::vector<double>*> ys{&a.cd, &a.cn_alpha, &a.xcp_m};
-  if (!a.cn_beta.empty()) ys.push_back(&a.cn_beta);
-  table_rows(t + ".rows", a.mach, ys, "mach");
-  if (a.mach[0] < 0) fail(t + ".rows[0]", "mach " + message_number(a.mach[0]) + "; expected >= 0");
+  const std::array<const std::vector<double>*, 4> ys{&a.cd, &a.cn_alpha, &a.xcp_m, &a.cn_beta};
+  const char* rows = "aerodynamics.mach_table.rows";
+  table_rows(rows, a.mach, std::span(ys.data(), a.cn_beta.empty() ? 3 : 4), "mach");
+  if (a.mach[0] < 0) fail("aerodynamics.mach_table.rows[0]", "mach " + message_number(a.mach[0]) + "; expected >= 0");
   for (std::size_t i = 0; i < n; ++i)
     if (a.cd[i] < 0)
-      fail(indexed_key(t + ".rows", i), "cd " + message_number(a.cd[i]) + "; expected a drag coefficient >= 0");
+      fail(key_at(rows, i), "cd " + message_number(a.cd[i]) + "; expected a drag coefficient >= 0");
   non_negative("aerodynamics.fxcd", a.fxcd, "a factor");
   non_negative("aerodynamics.fxcn", a.fxcn, "a factor");
   finite("aerodynamics.dxcp_m", a.dxcp_m);
@@ -95,53 +129,54 @@ void check_aero(const AeroSpec& a) {
 }
 
 void check_motor(const MotorType& m, std::size_t i, const std::vector<MotorType>& all) {
-  const std::string k = indexed_key("motors", i);
-  if (m.name.empty()) fail(k + ".name", "is empty; expected a motor name");
+  const auto k = key_at("motors", i);
+  if (m.name.empty()) fail(sub(k, ".name"), "is empty; expected a motor name");
   for (std::size_t j = 0; j < i; ++j)
     if (all[j].name == m.name)
-      fail(k + ".name", "'" + m.name + "' is used twice; expected unique motor names");
+      fail(sub(k, ".name"), "'" + m.name + "' is used twice; expected unique motor names");
   // 0 is a vehicle the listing flies: no motor case, or a coasting (or burnt-out) motor.
-  non_negative(k + ".case_mass_kg", m.case_mass_kg, "a mass");
-  non_negative(k + ".propellant_mass_kg", m.propellant_mass_kg, "a mass");
-  positive(k + ".isp_s", m.isp_s, "a specific impulse");
-  positive(k + ".thrust_factor", m.thrust_factor, "a factor");
-  positive(k + ".time_factor", m.time_factor, "a factor");
+  non_negative(sub(k, ".case_mass_kg"), m.case_mass_kg, "a mass");
+  non_negative(sub(k, ".propellant_mass_kg"), m.propellant_mass_kg, "a mass");
+  positive(sub(k, ".isp_s"), m.isp_s, "a specific impulse");
+  positive(sub(k, ".thrust_factor"), m.thrust_factor, "a factor");
+  positive(sub(k, ".time_factor"), m.time_factor, "a factor");
   const auto& th = m.thrust;
+  const auto thrust = sub(k, ".thrust");
   if (th.x.size() != th.y.size())
-    fail(k + ".thrust", std::to_string(th.x.size()) + " times but " +
+    fail(thrust, std::to_string(th.x.size()) + " times but " +
                             std::to_string(th.y.size()) + " thrusts; expected equal counts");
   if (th.x.size() < 2)
-    fail(k + ".thrust", "has " + std::to_string(th.x.size()) +
+    fail(thrust, "has " + std::to_string(th.x.size()) +
                             " rows; expected at least 2 [t_s, thrust_N] rows");
-  table_rows(k + ".thrust", th.x, {&th.y}, "time");
+  table_rows(thrust, th.x, {&th.y}, "time");
   if (th.x[0] != 0.0)
-    fail(k + ".thrust[0]", "starts at t = " + message_number(th.x[0]) +
+    fail(key_at(thrust, 0), "starts at t = " + message_number(th.x[0]) +
                                " s; expected a thrust table starting at t = 0 (ignition)");
   for (std::size_t j = 0; j < th.y.size(); ++j)
     if (th.y[j] < 0)
-      fail(indexed_key(k + ".thrust", j), "thrust " + message_number(th.y[j]) + " N; expected thrust >= 0");
+      fail(key_at(thrust, j), "thrust " + message_number(th.y[j]) + " N; expected thrust >= 0");
 }
 
 void check_stage(const Stage& s, std::size_t i, std::size_t n_motor_types) {
-  const std::string k = indexed_key("stages", i);
+  const auto k = key_at("stages", i);
   if (n_motor_types == 0)
-    fail(k + ".motor", "no motor types are defined; expected an entry of motors");
+    fail(sub(k, ".motor"), "no motor types are defined; expected an entry of motors");
   if (s.motor_type < 0 || static_cast<std::size_t>(s.motor_type) >= n_motor_types)
-    fail(k + ".motor", "motor type index " + std::to_string(s.motor_type) + "; expected 0.." +
+    fail(sub(k, ".motor"), "motor type index " + std::to_string(s.motor_type) + "; expected 0.." +
                            std::to_string(n_motor_types - 1) + " (an entry of motors)");
   if (s.motor_count < 1 || s.motor_count > 3)
-    fail(k + ".count", "got " + std::to_string(s.motor_count) +
+    fail(sub(k, ".count"), "got " + std::to_string(s.motor_count) +
                            "; expected 1, 2 or 3 motors per stage (A1.2 item 56)");
-  non_negative(k + ".ignition_time_s", s.ignition_time_s, "an ignition time");
-  cylindrical(k + ".thrust_point", s.thrust_point);
-  finite(k + ".theta_deg", s.thrust_theta_rad);
-  finite(k + ".delta_deg", s.thrust_delta_rad);
-  cylindrical(k + ".case_cg", s.case_cg);
-  cylindrical(k + ".propellant_cg", s.propellant_cg);
-  finite(k + ".nozzle_torque_m", s.nozzle_torque_m);
-  non_negative(k + ".plume_drag", s.plume_drag, "a factor");
-  non_negative(k + ".plume_normal", s.plume_normal, "a factor");
-  non_negative(k + ".plume_cp", s.plume_cp, "a factor");
+  non_negative(sub(k, ".ignition_time_s"), s.ignition_time_s, "an ignition time");
+  cylindrical(sub(k, ".thrust_point"), s.thrust_point);
+  finite(sub(k, ".theta_deg"), s.thrust_theta_rad);
+  finite(sub(k, ".delta_deg"), s.thrust_delta_rad);
+  cylindrical(sub(k, ".case_cg"), s.case_cg);
+  cylindrical(sub(k, ".propellant_cg"), s.propellant_cg);
+  finite(sub(k, ".nozzle_torque_m"), s.nozzle_torque_m);
+  non_negative(sub(k, ".plume_drag"), s.plume_drag, "a factor");
+  non_negative(sub(k, ".plume_normal"), s.plume_normal, "a factor");
+  non_negative(sub(k, ".plume_cp"), s.plume_cp, "a factor");
 }
 
 /// A1.4.4: NOROL = 0 and 1 need axisymmetric mass, inertia and aerodynamics; NOROL = 1
@@ -149,31 +184,32 @@ void check_stage(const Stage& s, std::size_t i, std::size_t n_motor_types) {
 void check_symmetry(const Vehicle& v) {
   const Formulation f = v.sim.formulation;
   if (f == Formulation::General) return;
-  const std::string why = std::string("simulation.formulation is ") +
-                          (f == Formulation::Axisymmetric ? "axisymmetric" : "nonrolling") +
-                          ", which needs an axisymmetric vehicle (SM 1081 A1.4.4); expected ";
+  const auto why = [f](const char* expected) {
+    return std::string("simulation.formulation is ") + (f == Formulation::Axisymmetric ? "axisymmetric" : "nonrolling") +
+           ", which needs an axisymmetric vehicle (SM 1081 A1.4.4); expected " + expected;
+  };
   if (v.airframe.izz_kgm2 != v.airframe.iyy_kgm2)
-    fail("airframe.izz_kgm2", why + "izz_kgm2 == iyy_kgm2 (use formulation: general)");
-  if (v.airframe.cg.r_m != 0) fail("airframe.cg.r_m", why + "r_m = 0");
-  if (v.payload.cg.r_m != 0) fail("payload.cg.r_m", why + "r_m = 0");
-  if (v.aero.pf_cl_alpha != 0) fail("aerodynamics.pseudo_fin.cl_alpha", why + "no pseudo fin");
+    fail("airframe.izz_kgm2", why("izz_kgm2 == iyy_kgm2 (use formulation: general)"));
+  if (v.airframe.cg.r_m != 0) fail("airframe.cg.r_m", why("r_m = 0"));
+  if (v.payload.cg.r_m != 0) fail("payload.cg.r_m", why("r_m = 0"));
+  if (v.aero.pf_cl_alpha != 0) fail("aerodynamics.pseudo_fin.cl_alpha", why("no pseudo fin"));
   if (!v.aero.cn_beta.empty() && v.aero.cn_beta != v.aero.cn_alpha)
-    fail("aerodynamics.mach_table", why + "cn_beta equal to cn_alpha");
-  if (v.aero.cnr != v.aero.cmq) fail("aerodynamics.cnr", why + "cnr == cmq");
+    fail("aerodynamics.mach_table", why("cn_beta equal to cn_alpha"));
+  if (v.aero.cnr != v.aero.cmq) fail("aerodynamics.cnr", why("cnr == cmq"));
   const double b = v.aero.ref_diameter_m;
   if (v.aero.cnr_length_m.value_or(b) != v.aero.cmq_length_m.value_or(b))
-    fail("aerodynamics.cnr_length_m", why + "cnr_length_m == cmq_length_m");
-  if (v.aero.clr != 0) fail("aerodynamics.clr", why + "no cross term clr");
-  if (v.aero.cnp != 0) fail("aerodynamics.cnp", why + "no cross term cnp");
+    fail("aerodynamics.cnr_length_m", why("cnr_length_m == cmq_length_m"));
+  if (v.aero.clr != 0) fail("aerodynamics.clr", why("no cross term clr"));
+  if (v.aero.cnp != 0) fail("aerodynamics.cnp", why("no cross term cnp"));
   if (f != Formulation::Nonrolling) return;
   for (std::size_t i = 0; i < v.stages.size(); ++i) {
     const Stage& s = v.stages[i];
-    const std::string k = indexed_key("stages", i);
-    if (s.thrust_theta_rad != 0) fail(k + ".theta_deg", why + "theta_deg = 0");
+    const auto k = key_at("stages", i);
+    if (s.thrust_theta_rad != 0) fail(sub(k, ".theta_deg"), why("theta_deg = 0"));
     if (s.motor_count == 1) {  // a single motor must sit on the axis
-      if (s.thrust_point.r_m != 0) fail(k + ".thrust_point.r_m", why + "r_m = 0");
-      if (s.case_cg.r_m != 0) fail(k + ".case_cg.r_m", why + "r_m = 0");
-      if (s.propellant_cg.r_m != 0) fail(k + ".propellant_cg.r_m", why + "r_m = 0");
+      if (s.thrust_point.r_m != 0) fail(sub(k, ".thrust_point.r_m"), why("r_m = 0"));
+      if (s.case_cg.r_m != 0) fail(sub(k, ".case_cg.r_m"), why("r_m = 0"));
+      if (s.propellant_cg.r_m != 0) fail(sub(k, ".propellant_cg.r_m"), why("r_m = 0"));
     }
   }
 }
@@ -216,7 +252,7 @@ void validate(const Vehicle& v) {
              {&at.dev_temperature_pct, &at.dev_pressure_pct}, "altitude");
   for (std::size_t i = 0; i < at.dev_alt_m.size(); ++i)
     if (at.dev_temperature_pct[i] <= -100 || at.dev_pressure_pct[i] <= -100)
-      fail(indexed_key("environment.atmosphere_deviations", i),
+      fail(key_at("environment.atmosphere_deviations", i),
            "a deviation of -100 % or less; expected dT_pct, dp_pct > -100 "
            "(positive absolute temperature and pressure)");
   positive("environment.g0_mps2", v.gravity.g0_mps2, "gravity");

@@ -8,8 +8,12 @@
 
 namespace balsim {
 
-Aerodynamics::Aerodynamics(const AeroSpec& spec, const ListingPhysics& listing)
-    : spec_(spec), extrapolate_mach_(listing.table_extrapolation), fin_roll_arm_(!listing.no_fin_roll_arm) {
+Aerodynamics::Aerodynamics(const AeroSpec& spec, const ListingPhysics& listing) { assign(spec, listing); }
+
+void Aerodynamics::assign(const AeroSpec& spec, const ListingPhysics& listing) {
+  spec_ = spec;  // copy-assignment: the Mach table's storage is reused
+  extrapolate_mach_ = listing.table_extrapolation;
+  fin_roll_arm_ = !listing.no_fin_roll_arm;
   if (spec_.cn_beta.empty()) spec_.cn_beta = spec_.cn_alpha;
   sin_pf_ = std::sin(spec_.pf_phi_rad);
   cos_pf_ = std::cos(spec_.pf_phi_rad);

@@ -146,20 +146,20 @@ void check_deviations(const AtmosphereSpec& s) {
                          std::to_string(n) + ", " + std::to_string(s.dev_temperature_pct.size()) +
                          ", " + std::to_string(s.dev_pressure_pct.size()) + ")");
   for (std::size_t i = 0; i < n; ++i) {
-    const std::string row = indexed_key("environment.atmosphere_deviations", i);
+    const auto row = [i] { return indexed_key("environment.atmosphere_deviations", i); };  // only to throw
     if (!std::isfinite(s.dev_alt_m[i]))
-      throw InputError(row,
+      throw InputError(row(),
                        "altitude is not a finite number");
     if (i > 0 && !(s.dev_alt_m[i] > s.dev_alt_m[i - 1]))
-      throw InputError(row,
+      throw InputError(row(),
                        "altitudes must be strictly increasing (got " + message_number(s.dev_alt_m[i], 6) +
                            " after " + message_number(s.dev_alt_m[i - 1], 6) + ")");
     if (!std::isfinite(s.dev_temperature_pct[i]) || !(s.dev_temperature_pct[i] > -100.0))
-      throw InputError(row,
+      throw InputError(row(),
                        "dT_pct must be a finite percentage > -100 (got " +
                            message_number(s.dev_temperature_pct[i], 6) + ")");
     if (!std::isfinite(s.dev_pressure_pct[i]) || !(s.dev_pressure_pct[i] > -100.0))
-      throw InputError(row,
+      throw InputError(row(),
                        "dp_pct must be a finite percentage > -100 (got " +
                            message_number(s.dev_pressure_pct[i], 6) + ")");
   }
@@ -171,17 +171,21 @@ double us1976::geopotential_m(double h_geometric_m) noexcept {
   return kR0_m * h_geometric_m / (kR0_m + h_geometric_m);
 }
 
-Atmosphere::Atmosphere(const AtmosphereSpec& spec, const ListingPhysics& listing)
-    : model_(spec.model),
-      re_m_(listing.imperial_atmosphere ? kListingRE_m : legacy1962::kRE_m),
-      density_(listing.imperial_atmosphere ? kListingDensity : legacy1962::kDensity),
-      sound_(listing.imperial_atmosphere ? kListingSound : legacy1962::kSound),
-      zero_t_m_(legacy_zero_t_m(re_m_)),
-      p_by_t_(listing.pressure_by_temperature_deviation),
-      ex_(listing.table_extrapolation ? Extrapolation::Linear : Extrapolation::Clamp),
-      dev_alt_m_(spec.dev_alt_m),
-      dev_t_pct_(spec.dev_temperature_pct),
-      dev_p_pct_(spec.dev_pressure_pct) {
+Atmosphere::Atmosphere(const AtmosphereSpec& spec, const ListingPhysics& listing) { assign(spec, listing); }
+
+void Atmosphere::assign(const AtmosphereSpec& spec, const ListingPhysics& listing) {
+  model_ = spec.model;
+  re_m_ = listing.imperial_atmosphere ? kListingRE_m : legacy1962::kRE_m;
+  density_ = listing.imperial_atmosphere ? kListingDensity : legacy1962::kDensity;
+  sound_ = listing.imperial_atmosphere ? kListingSound : legacy1962::kSound;
+  zero_t_m_ = legacy_zero_t_m(re_m_);
+  p_by_t_ = listing.pressure_by_temperature_deviation;
+  ex_ = listing.table_extrapolation ? Extrapolation::Linear : Extrapolation::Clamp;
+  dev_alt_m_ = spec.dev_alt_m;  // copy-assignment: the vectors' storage is reused
+  dev_t_pct_ = spec.dev_temperature_pct;
+  dev_p_pct_ = spec.dev_pressure_pct;
+  factors_ = false;
+  rho_factor_ = a_factor_ = 1.0;
   if (model_ != AtmosphereModel::US1976 && model_ != AtmosphereModel::Legacy1962)
     throw InputError("environment.atmosphere", "unknown atmosphere model");
   check_deviations(spec);

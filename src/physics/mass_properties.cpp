@@ -3,6 +3,8 @@
 #include "balsim/physics/mass_properties.hpp"
 
 #include <algorithm>
+#include <array>
+#include <type_traits>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -20,13 +22,45 @@ Eigen::Matrix3d point_tensor(const Eigen::Vector3d& p) {
   return p.squaredNorm() * Eigen::Matrix3d::Identity() - p * p.transpose();
 }
 
-void require_nonnegative(double value, const std::string& key) {
-  if (!(value >= 0.0)) throw InputError(key, "must be ≥ 0");
+/// `key`: a string literal, or a callable that builds the key (only when it throws).
+template <class K>
+void require_nonnegative(double value, const K& key) {
+  if constexpr (std::is_invocable_v<const K&>) {
+    if (!(value >= 0.0)) throw InputError(key(), "must be ≥ 0");
+  } else {
+    if (!(value >= 0.0)) throw InputError(key, "must be ≥ 0");
+  }
 }
+
+/// n doubles of work space, 0: on the stack for up to 16 (every validated vehicle: at most 10
+/// stages), else on the heap — the const queries below allocate nothing for a real vehicle.
+class Zeros {
+ public:
+  explicit Zeros(std::size_t n) : n_(n) {
+    if (n > a_.size()) v_.assign(n, 0.0);
+  }
+  std::span<double> span() noexcept { return {n_ > a_.size() ? v_.data() : a_.data(), n_}; }
+
+ private:
+  std::size_t n_;
+  std::array<double, 16> a_{};
+  std::vector<double> v_;
+};
 
 }  // namespace
 
-MassModel::MassModel(const Vehicle& v) {
+MassModel::MassModel(const Vehicle& v) { assign(v); }
+
+void MassModel::assign(const Vehicle& v) {
+  fixed_mass_ = 0.0;
+  fixed_S_.setZero();
+  fixed_J_.setZero();
+  fixed_J_listing_.setZero();
+  stages_.clear();  // the vectors keep their storage for the push_backs below
+  loaded_.clear();
+  ignition_.clear();
+  coast_prop_.clear();
+  coast_.clear();
   // Fixed masses: airframe (with its own principal inertia), payload, motor cases.
   // fixed_J_listing_: the listing adds no case products for a stage with NMOT ≠ 1 (statement 519).
   const auto add_point = [this](double m, const Eigen::Vector3d& p_B, bool products = true) {
@@ -49,15 +83,16 @@ MassModel::MassModel(const Vehicle& v) {
 
   for (std::size_t i = 0; i < v.stages.size(); ++i) {
     const Stage& st = v.stages[i];
-    const std::string key = "stages[" + std::to_string(i) + "]";
     if (st.motor_type < 0 || static_cast<std::size_t>(st.motor_type) >= v.motor_types.size())
-      throw InputError(key + ".motor_type", "no such motor type");
+      throw InputError(indexed_key("stages", i) + ".motor_type", "no such motor type");
     const MotorType& mt = v.motor_types[static_cast<std::size_t>(st.motor_type)];
-    require_nonnegative(mt.case_mass_kg, "motor_types[" + std::to_string(st.motor_type) + "].case_mass");
-    require_nonnegative(mt.propellant_mass_kg,
-                        "motor_types[" + std::to_string(st.motor_type) + "].propellant_mass");
+    const auto type_key = [&st](const char* what) {
+      return [&st, what] { return "motor_types[" + std::to_string(st.motor_type) + "]." + what; };
+    };
+    require_nonnegative(mt.case_mass_kg, type_key("case_mass"));
+    require_nonnegative(mt.propellant_mass_kg, type_key("propellant_mass"));
 
-    const StageLayout layout = expand_stage(st, key);
+    const StageLayout layout = expand_stage(st, i);
     const double n = static_cast<double>(layout.count);
     StageMass sm;
     for (const MotorGeometry& m : layout.active()) {
@@ -82,11 +117,14 @@ MassModel::MassModel(const Vehicle& v) {
 
   // Coast configurations (header), with the very code evaluate() runs otherwise; one whose
   // total mass is not positive is left out (evaluate() then throws for it as before).
-  const std::vector<double> no_flow(stages_.size(), 0.0);
-  for (const std::vector<double>& prop : staging_sequence()) {
+  const std::size_t n = stages_.size();
+  const std::size_t configurations = staging_sequence(work_prop_, work_order_);
+  work_flow_.assign(n, 0.0);
+  for (std::size_t k = 0; k < configurations; ++k) {
+    const std::span<const double> prop(work_prop_.data() + k * n, n);
     MassProperties mp;
     try {
-      compute(prop, no_flow, /*flowing=*/false, mp);
+      compute(prop, work_flow_, /*flowing=*/false, mp);
     } catch (const OutOfModelRange&) {
       continue;
     }
@@ -186,9 +224,9 @@ void MassModel::compute(std::span<const double> propellant_per_stage_kg,
 }
 
 double MassModel::asymmetry(std::span<const double> propellant_per_stage_kg) const {
-  const std::vector<double> flow(stages_.size(), 0.0);
+  Zeros flow(stages_.size());
   MassProperties mp;
-  evaluate(propellant_per_stage_kg, flow, mp);
+  evaluate(propellant_per_stage_kg, flow.span(), mp);
   const Eigen::Matrix3d& I = mp.inertia_B;
   const double ref = std::max(I(1, 1), I(2, 2));
   if (!(ref > 0.0)) return 0.0;  // a point mass (or massless transverse inertia): nothing to test
@@ -199,33 +237,43 @@ double MassModel::asymmetry(std::span<const double> propellant_per_stage_kg) con
 }
 
 bool MassModel::is_axisymmetric(double rel_tol) const {
-  std::vector<double> prop = loaded_;
+  Zeros work(loaded_.size());
+  const std::span<double> prop = work.span();
+  std::copy(loaded_.begin(), loaded_.end(), prop.begin());
   if (!(asymmetry(prop) <= rel_tol)) return false;  // full
   for (std::size_t i = 0; i < prop.size(); ++i)
     if (std::isfinite(ignition_[i])) prop[i] = 0.0;  // end state: failed stages stay full
   return asymmetry(prop) <= rel_tol;
 }
 
-std::vector<std::vector<double>> MassModel::staging_sequence() const {
-  std::vector<std::size_t> order;
-  for (std::size_t i = 0; i < stages_.size(); ++i)
+std::size_t MassModel::staging_sequence(std::vector<double>& seq, std::vector<std::size_t>& order) const {
+  const std::size_t n = stages_.size();
+  order.clear();
+  for (std::size_t i = 0; i < n; ++i)
     if (std::isfinite(ignition_[i])) order.push_back(i);
-  std::stable_sort(order.begin(), order.end(),
-                   [this](std::size_t a, std::size_t b) { return ignition_[a] < ignition_[b]; });
-  std::vector<std::vector<double>> seq{loaded_};
-  for (std::size_t k = 0; k < order.size();) {
-    std::vector<double> prop = seq.back();
+  // Stable insertion sort by ignition time (a handful of stages; std::stable_sort may allocate).
+  for (std::size_t a = 1; a < order.size(); ++a)
+    for (std::size_t b = a; b > 0 && ignition_[order[b]] < ignition_[order[b - 1]]; --b) std::swap(order[b], order[b - 1]);
+  seq.assign(loaded_.begin(), loaded_.end());
+  std::size_t configurations = 1;
+  for (std::size_t k = 0; k < order.size(); ++configurations) {
+    seq.resize(seq.size() + n);  // a copy of the previous configuration, then this group burnt out
+    std::copy_n(seq.begin() + static_cast<std::ptrdiff_t>((configurations - 1) * n), n,
+                seq.begin() + static_cast<std::ptrdiff_t>(configurations * n));
+    double* prop = seq.data() + configurations * n;
     const double t_ig = ignition_[order[k]];
     for (; k < order.size() && ignition_[order[k]] == t_ig; ++k) prop[order[k]] = 0.0;
-    seq.push_back(std::move(prop));
   }
-  return seq;
+  return configurations;
 }
 
 double MassModel::max_staging_asymmetry() const {
-  const std::vector<std::vector<double>> seq = staging_sequence();
-  double worst = asymmetry(seq.front());
-  for (std::size_t k = 1; k < seq.size(); ++k) worst = std::max(worst, asymmetry(seq[k]));
+  std::vector<double> seq;
+  std::vector<std::size_t> order;
+  const std::size_t configurations = staging_sequence(seq, order), n = stages_.size();
+  double worst = asymmetry(std::span<const double>(seq.data(), n));
+  for (std::size_t k = 1; k < configurations; ++k)
+    worst = std::max(worst, asymmetry(std::span<const double>(seq.data() + k * n, n)));
   return worst;
 }
 

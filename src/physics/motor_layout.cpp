@@ -33,14 +33,27 @@ Eigen::Vector3d mirror_R(const Eigen::Vector3d& p) { return {p.x(), -p.y(), -p.z
 /// L_RB = diag(−1, 1, −1) commutes with diag(1, −1, −1). Equals thrust_direction_B(φ + π, θ, δ).
 Eigen::Vector3d mirror_B(const Eigen::Vector3d& e) { return {e.x(), -e.y(), -e.z()}; }
 
+[[noreturn]] void bad_motor_count(const Stage& stage, const std::string& key) {
+  throw InputError(key + ".motor_count", "must be 1, 2 or 3 (A1.2 item 56), got " + std::to_string(stage.motor_count));
+}
+
+StageLayout expand_checked(const Stage& stage);
+
 }  // namespace
 
 StageLayout expand_stage(const Stage& stage, std::string_view key) {
-  if (stage.motor_count < 1 || stage.motor_count > 3) {
-    throw InputError(std::string(key) + ".motor_count",
-                     "must be 1, 2 or 3 (A1.2 item 56), got " +
-                         std::to_string(stage.motor_count));
-  }
+  if (stage.motor_count < 1 || stage.motor_count > 3) bad_motor_count(stage, std::string(key));
+  return expand_checked(stage);
+}
+
+StageLayout expand_stage(const Stage& stage, std::size_t index) {
+  if (stage.motor_count < 1 || stage.motor_count > 3) bad_motor_count(stage, indexed_key("stages", index));
+  return expand_checked(stage);
+}
+
+namespace {
+
+StageLayout expand_checked(const Stage& stage) {
   StageLayout out;
   out.count = static_cast<std::size_t>(stage.motor_count);
 
@@ -71,5 +84,7 @@ StageLayout expand_stage(const Stage& stage, std::string_view key) {
   }
   return out;
 }
+
+}  // namespace
 
 }  // namespace balsim

@@ -21,10 +21,12 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 std::string stage_key(std::size_t i) { return "stages[" + std::to_string(i) + "]"; }
-std::string type_key(std::size_t k) { return "motor_types[" + std::to_string(k) + "]"; }
 
 void check_motor_type(const MotorType& m, std::size_t k) {
-  const std::string key = type_key(k);
+  struct Key {  // "motor_types[k]" + suffix, built only to throw
+    std::size_t k;
+    std::string operator+(const char* suffix) const { return "motor_types[" + std::to_string(k) + "]" + suffix; }
+  } const key{k};
   const auto& x = m.thrust.x;
   const auto& y = m.thrust.y;
   if (x.size() < 2 || x.size() != y.size())
@@ -64,21 +66,27 @@ std::size_t intpl_segment(const std::vector<double>& tx, double x) noexcept {
 
 }  // namespace
 
-Propulsion::Propulsion(const Vehicle& v) {
+Propulsion::Propulsion(const Vehicle& v) { assign(v); }
+
+void Propulsion::assign(const Vehicle& v) {
   for (std::size_t k = 0; k < v.motor_types.size(); ++k) check_motor_type(v.motor_types[k], k);
 
-  stages_.reserve(v.stages.size());
+  stages_.resize(v.stages.size());  // kept elements keep their tables' storage
   for (std::size_t i = 0; i < v.stages.size(); ++i) {
     const Stage& st = v.stages[i];
     if (st.motor_type < 0 || static_cast<std::size_t>(st.motor_type) >= v.motor_types.size())
       throw InputError(stage_key(i) + ".motor_type", "no such motor type");
     const MotorType& mt = v.motor_types[static_cast<std::size_t>(st.motor_type)];
 
-    StageData s;
-    Stage geom = st;  // listing: DTHR in the role of δ_TH, ATHR in that of θ_TH (seed 1237–1248)
-    if (v.listing.thrust_angles_swapped) std::swap(geom.thrust_theta_rad, geom.thrust_delta_rad);
-    s.layout = expand_stage(geom, stage_key(i));
-    s.tau = mt.thrust.x;
+    StageData& s = stages_[i];  // every member is set below
+    if (v.listing.thrust_angles_swapped) {
+      Stage geom = st;  // listing: DTHR in the role of δ_TH, ATHR in that of θ_TH (seed 1237–1248)
+      std::swap(geom.thrust_theta_rad, geom.thrust_delta_rad);
+      s.layout = expand_stage(geom, i);
+    } else {
+      s.layout = expand_stage(st, i);
+    }
+    s.tau = mt.thrust.x;  // copy-assignment: storage reused
     s.thrust = mt.thrust.y;
     const std::size_t n = s.tau.size();
     s.slope.resize(n - 1);
@@ -127,9 +135,9 @@ Propulsion::Propulsion(const Vehicle& v) {
         s.t_ex = s.t_ig + s.cthrt * (s.tau[k] + sigma);
       }
     }
-    stages_.push_back(std::move(s));
   }
 
+  std::size_t n_warnings = 0;  // each warning string reuses the storage of the one before
   for (std::size_t k = 0; k < v.motor_types.size(); ++k) {
     const MotorType& mt = v.motor_types[k];
     double impulse = 0.0;
@@ -146,9 +154,12 @@ Propulsion::Propulsion(const Vehicle& v) {
                     loaded > 0.0 ? 100.0 * (burnable - loaded) / loaded : 100.0,
                     burnable > loaded ? "propellant flow stops at exhaustion, thrust follows the table"
                                       : "the remainder stays in the motor after burnout");
-      warnings_.emplace_back(buf);
+      if (n_warnings < warnings_.size()) warnings_[n_warnings].assign(buf);
+      else warnings_.emplace_back(buf);
+      ++n_warnings;
     }
   }
+  warnings_.resize(n_warnings);
 }
 
 const Propulsion::StageData& Propulsion::at(std::size_t i) const {
@@ -272,17 +283,23 @@ void Propulsion::evaluate(std::span<const StageReading> readings, const Eigen::V
 }
 
 std::vector<double> Propulsion::discontinuity_times() const {
-  std::vector<double> t;
+  std::vector<double> out;
+  discontinuity_times(out);
+  return out;
+}
+
+void Propulsion::discontinuity_times(std::vector<double>& out) const {
+  out.clear();
   for (const StageData& s : stages_) {
     if (s.failed) continue;
-    for (double tau : s.tau) t.push_back(s.t_ig + s.cthrt * tau);  // includes t_ig and t_bo
-    if (std::isfinite(s.t_ex)) t.push_back(s.t_ex);
+    for (double tau : s.tau) out.push_back(s.t_ig + s.cthrt * tau);  // includes t_ig and t_bo
+    if (std::isfinite(s.t_ex)) out.push_back(s.t_ex);
   }
-  std::sort(t.begin(), t.end());
-  std::vector<double> out;
-  for (double x : t)
-    if (out.empty() || x - out.back() > 1e-12 * std::max(1.0, std::abs(x))) out.push_back(x);
-  return out;
+  std::sort(out.begin(), out.end());
+  std::size_t kept = 0;  // merged in place: a time is kept when it is far enough from the last kept
+  for (double x : out)
+    if (kept == 0 || x - out[kept - 1] > 1e-12 * std::max(1.0, std::abs(x))) out[kept++] = x;
+  out.resize(kept);
 }
 
 double Propulsion::ignition_time(std::size_t i) const { return at(i).t_ig; }

@@ -20,25 +20,20 @@ void check(const WindSpec& s) {
                                  ", " + std::to_string(s.w2_mps.size()) + ", " +
                                  std::to_string(s.w3_mps.size()) + ")");
   for (std::size_t i = 0; i < n; ++i) {
-    const std::string row = indexed_key("environment.wind", i);
+    const auto row = [i] { return indexed_key("environment.wind", i); };  // built only to throw
     if (!std::isfinite(s.alt_m[i]))
-      throw InputError(row, "altitude is not a finite number");
+      throw InputError(row(), "altitude is not a finite number");
     if (i > 0 && !(s.alt_m[i] > s.alt_m[i - 1]))
-      throw InputError(row, "altitudes must be strictly increasing (got " +
+      throw InputError(row(), "altitudes must be strictly increasing (got " +
                                                message_number(s.alt_m[i]) + " after " +
                                                message_number(s.alt_m[i - 1]) + ")");
     if (!std::isfinite(s.w1_mps[i]))
-      throw InputError(row, "w1_mps is not a finite number");
+      throw InputError(row(), "w1_mps is not a finite number");
     if (!std::isfinite(s.w2_mps[i]))
-      throw InputError(row, "w2_mps is not a finite number");
+      throw InputError(row(), "w2_mps is not a finite number");
     if (!std::isfinite(s.w3_mps[i]))
-      throw InputError(row, "w3_mps is not a finite number");
+      throw InputError(row(), "w3_mps is not a finite number");
   }
-}
-
-const WindSpec& checked(const WindSpec& s) {
-  check(s);
-  return s;
 }
 
 bool all_zero(const WindSpec& s) {
@@ -49,13 +44,17 @@ bool all_zero(const WindSpec& s) {
 
 }  // namespace
 
-Wind::Wind(const WindSpec& spec, const ListingPhysics& listing)
-    : alt_m_(checked(spec).alt_m),
-      w1_(spec.w1_mps),
-      w2_(spec.w2_mps),
-      w3_(spec.w3_mps),
-      calm_(all_zero(spec)),
-      ex_(listing.table_extrapolation ? Extrapolation::Linear : Extrapolation::Clamp) {}
+Wind::Wind(const WindSpec& spec, const ListingPhysics& listing) { assign(spec, listing); }
+
+void Wind::assign(const WindSpec& spec, const ListingPhysics& listing) {
+  check(spec);
+  alt_m_ = spec.alt_m;  // copy-assignment: the vectors' storage is reused
+  w1_ = spec.w1_mps;
+  w2_ = spec.w2_mps;
+  w3_ = spec.w3_mps;
+  calm_ = all_zero(spec);
+  ex_ = listing.table_extrapolation ? Extrapolation::Linear : Extrapolation::Clamp;
+}
 
 Eigen::Vector3d Wind::at_I(double h) const {
   if (!std::isfinite(h))

@@ -4,6 +4,9 @@
 #include <array>
 #include <memory>
 #include <cmath>
+#include <functional>
+#include <optional>
+#include <string_view>
 #include <numbers>
 #include <stdexcept>
 #include <utility>
@@ -11,6 +14,7 @@
 
 #include "balsim/error.hpp"
 #include "balsim/integrators/integrator.hpp"
+#include "balsim/integrators/recycler.hpp"
 #include "balsim/integrators/session.hpp"
 #include "balsim/legacy/legacy_loop.hpp"
 #include "balsim/sim/run_budget.hpp"
@@ -67,17 +71,25 @@ class FlightEvents {
   enum Index : std::size_t {
     kLiftoff, kRailExit, kApogee, kMaxQbar, kMaxMach, kTermination, kRailHold, kCeiling, kFloor, kCount
   };
-  FlightEvents(const SixDof& sys, std::vector<double> kinks)
-      : sys_(sys), S_(sys.layout()), launch_(sys.vehicle().launch), alt_stop_m_(sys.vehicle().sim.alt_stop_m),
-        ceiling_m_(sys.atmosphere().flight_ceiling_m()), floor_m_(sys.atmosphere().min_altitude_m()),
-        kinks_(std::move(kinks)) {}
+  FlightEvents(const SixDof& sys, std::vector<double> kinks) { reset(sys, std::move(kinks)); }
+  /// Re-points the events at `sys` (a flight of a FlightWorkspace: the closures that hold this
+  /// object stay as they are).
+  void reset(const SixDof& sys, std::vector<double> kinks) {
+    sys_ = &sys;
+    S_ = sys.layout();
+    launch_ = sys.vehicle().launch;
+    alt_stop_m_ = sys.vehicle().sim.alt_stop_m;
+    ceiling_m_ = sys.atmosphere().flight_ceiling_m();
+    floor_m_ = sys.atmosphere().min_altitude_m();
+    kinks_ = std::move(kinks);
+  }
   std::size_t size() const noexcept { return kCount + kinks_.size(); }
   const std::vector<double>& kinks() const noexcept { return kinks_; }
   /// g[0 … size()): the named events in Index order, then the kinks.
   void all(double t, ConstVec y, const Branch& b, Vec g) const {
     FlightPoint fp;
-    sys_.evaluate_dynamics(t, y, b, fp);
-    const MaxRates rates = max_rates(sys_, fp);
+    sys_->evaluate_dynamics(t, y, b, fp);
+    const MaxRates rates = max_rates(*sys_, fp);
     const auto mode = static_cast<LaunchMode>(b.mode);
     const Vec3 r(y[S_.r_I], y[S_.r_I + 1], y[S_.r_I + 2]);  // = fp.r_I
     g[kLiftoff] = mode == LaunchMode::Held ? fp.udot_free : 1.0;
@@ -93,10 +105,10 @@ class FlightEvents {
   }
 
  private:
-  const SixDof& sys_;
+  const SixDof* sys_ = nullptr;
   StateLayout S_;
   LaunchSpec launch_;
-  double alt_stop_m_, ceiling_m_, floor_m_;
+  double alt_stop_m_ = 0.0, ceiling_m_ = 0.0, floor_m_ = 0.0;
   std::vector<double> kinks_;
 };
 
@@ -180,47 +192,87 @@ std::size_t row_column(const Vehicle& v, const std::string& name) {
   throw std::logic_error("trajectory column '" + name + "' missing");
 }
 
-Problem make_problem(const SixDof& sys, double sample_dt, const KinkSettings& kinks) {
+namespace {
+
+/// What build_problem() keeps of a flight's Problem for the next one (FlightWorkspace).
+struct ProblemStore {
+  std::shared_ptr<FlightEvents> events;  ///< shared with the state events' closures
+  std::optional<StateLayout> layout;     ///< that of state_names / state_groups
+  std::vector<double> named, discontinuities;
+  Recycler<TimeEvent> spare_time_events;
+};
+
+/// Room for a time event's name ("propellant_exhausted:" and a stage name of up to 26
+/// characters) reserved once per slot, so that names moving between slots from flight to
+/// flight (a failed stage drops its events) need no new storage.
+constexpr std::size_t kEventNameRoom = 48;
+/// Event records a workspace makes room for at its first flight (a flight records 10–30).
+constexpr std::size_t kPreparedEvents = 64;
+
+/// The Problem of a flight of `sys`, built into `p` (and `st`) in place: the vectors keep their
+/// storage, the state events' closures are made once and re-pointed through st.events (a
+/// Problem built on a fresh store is make_problem()'s). p.budget is left to the caller.
+void build_problem(const SixDof& sys, double sample_dt, const KinkSettings& kinks, Problem& p, ProblemStore& st) {
   const Vehicle& v = sys.vehicle();
   const Propulsion& prop = sys.propulsion();
   const StateLayout S = sys.layout();
-  Problem p;
   p.system = &sys;
-  p.y0 = sys.initial_state();
+  p.y0.resize(S.size);
+  sys.initial_state(p.y0);
   p.mode0 = static_cast<int>(sys.initial_mode());
   p.t0 = 0.0;
   p.t_end = v.sim.t_stop_s;
   p.sample_dt = sample_dt > 0.0 ? sample_dt : v.sim.sample_dt_s;
   p.burning = [&prop](double t) { return prop.burning(t); };
-  p.state_names = S.names();
-  p.state_groups = S.groups();
+  if (!st.layout || !(*st.layout == S)) {
+    p.state_names = S.names();
+    p.state_groups = S.groups();
+    st.layout = S;
+  }
 
   // Named known-time events first; then every other discontinuity as a silent breakpoint.
-  std::vector<double> named;
+  st.spare_time_events.recycle(p.time_events);
+  st.named.clear();
+  const auto add = [&](double t) -> TimeEvent& {
+    TimeEvent& e = st.spare_time_events.next(p.time_events);
+    e.t = t;
+    if (e.name.capacity() < kEventNameRoom) e.name.reserve(kEventNameRoom);
+    e.name.clear();
+    e.terminal = false;
+    e.handler = nullptr;
+    return e;
+  };
   for (std::size_t i = 0; i < v.stages.size(); ++i) {
-    const auto& st = v.stages[i];
-    if (st.failed) continue;
+    const auto& stage = v.stages[i];
+    if (stage.failed) continue;
     const double tig = prop.ignition_time(i), tbo = prop.burnout_time(i), tex = prop.exhaustion_time(i);
-    p.time_events.push_back({tig, "ignition:" + st.name, false, {}});
-    named.push_back(tig);
+    add(tig).name.append("ignition:").append(stage.name);
+    st.named.push_back(tig);
     if (std::isfinite(tex) && tex < tbo) {
       const std::size_t idx = S.m_prop + i;
-      p.time_events.push_back({tex, "propellant_exhausted:" + st.name, false,
-                               [idx](double, Vec y, int&) { y[idx] = 0.0; }});
-      named.push_back(tex);
+      TimeEvent& e = add(tex);
+      e.name.append("propellant_exhausted:").append(stage.name);
+      e.handler = [idx](double, Vec y, int&) { y[idx] = 0.0; };
+      st.named.push_back(tex);
     }
-    p.time_events.push_back({tbo, "burnout:" + st.name, false, {}});
-    named.push_back(tbo);
+    add(tbo).name.append("burnout:").append(stage.name);
+    st.named.push_back(tbo);
   }
-  for (double t : prop.discontinuity_times()) {
-    const bool is_named = std::any_of(named.begin(), named.end(), [t](double n) { return n == t; });
-    if (!is_named) p.time_events.push_back({t, "", false, {}});
+  prop.discontinuity_times(st.discontinuities);
+  for (double t : st.discontinuities) {
+    const bool is_named = std::any_of(st.named.begin(), st.named.end(), [t](double n) { return n == t; });
+    if (!is_named) add(t);
   }
 
   // The state events, in FlightEvents::Index order. Their g's share one flight point: each
   // g alone evaluates all of them (exactly as the batched g_all the integrators call).
-  const auto ev = std::make_shared<const FlightEvents>(sys, kinks.mach ? sys.aerodynamics().mach_kinks()
-                                                                         : std::vector<double>{});
+  std::vector<double> kink_list = kinks.mach ? sys.aerodynamics().mach_kinks() : std::vector<double>{};
+  if (st.events && st.events->kinks().size() == kink_list.size() && p.state_events.size() == st.events->size()) {
+    st.events->reset(sys, std::move(kink_list));  // the closures below already hold it
+    return;
+  }
+  st.events = std::make_shared<FlightEvents>(sys, std::move(kink_list));
+  const std::shared_ptr<const FlightEvents> ev = st.events;
   const auto one = [ev](std::size_t i) {
     return [ev, i](double t, ConstVec y, const Branch& b) {
       if (ev->size() == FlightEvents::kCount) {
@@ -249,6 +301,14 @@ Problem make_problem(const SixDof& sys, double sample_dt, const KinkSettings& ki
   for (std::size_t k = 0; k < ev->kinks().size(); ++k)  // Mach-table kinks: silent restarts
     p.state_events.push_back({"", Direction::Either, one(FlightEvents::kCount + k), false, {}, true});
   p.g_all = [ev](double t, ConstVec y, const Branch& b, Vec out) { ev->all(t, y, b, out); };
+}
+
+}  // namespace
+
+Problem make_problem(const SixDof& sys, double sample_dt, const KinkSettings& kinks) {
+  Problem p;
+  ProblemStore st;
+  build_problem(sys, sample_dt, kinks, p, st);
   return p;
 }
 
@@ -259,12 +319,52 @@ RunBudget effective_budget(const RunOptions& opt) {
   return b;
 }
 
-FlightResult simulate(const SixDof& sys, const RunOptions& opt, IntegratorSession* session) {
+struct FlightWorkspace::Impl {
+  Problem problem;
+  ProblemStore store;
+  IntegratorSettings settings;
+  std::vector<double> row, last_y;
+  Recycler<EventRecord> events;
+  Recycler<StageSummary> stages;
+};
+
+FlightWorkspace::FlightWorkspace() : impl_(std::make_unique<Impl>()) {}
+FlightWorkspace::~FlightWorkspace() = default;
+FlightWorkspace::FlightWorkspace(FlightWorkspace&&) noexcept = default;
+FlightWorkspace& FlightWorkspace::operator=(FlightWorkspace&&) noexcept = default;
+
+namespace {
+
+/// `res` as a default FlightResult, its storage kept (strings, the stage and event lists).
+void clear_result(FlightResult& res, FlightWorkspace::Impl& w) {
+  res.rows.clear();
+  res.row_event.clear();
+  res.row_state.clear();
+  res.row_mode.clear();
+  w.events.recycle(res.events);
+  w.events.prepare(res.events, kPreparedEvents, [](EventRecord& e) { e.name.reserve(kEventNameRoom); });
+  FlightSummary& sum = res.summary;
+  std::string status = std::move(sum.status), message = std::move(sum.message);
+  std::vector<StageSummary> stages = std::move(sum.stages);
+  w.stages.recycle(stages);
+  sum = FlightSummary{};
+  sum.status = std::move(status);
+  sum.status.clear();
+  sum.message = std::move(message);
+  sum.message.clear();
+  sum.stages = std::move(stages);
+  res.y_final.clear();
+}
+
+/// simulate() on a workspace: the one flight path (simulate() runs it on a fresh one).
+void fly(const SixDof& sys, const RunOptions& opt, IntegratorSession* session, FlightWorkspace::Impl& w,
+         FlightResult& res) {
   const Vehicle& v = sys.vehicle();
-  FlightResult res;
+  clear_result(res, w);
   res.warnings = sys.propulsion().warnings();
   // Kink events serve error-controlled steps only (KinkSettings).
-  Problem p = make_problem(sys, opt.sample_dt, integrator_info(opt.integrator).adaptive ? opt.kinks : KinkSettings{});
+  Problem& p = w.problem;
+  build_problem(sys, opt.sample_dt, integrator_info(opt.integrator).adaptive ? opt.kinks : KinkSettings{}, p, w.store);
   p.budget = effective_budget(opt);
   // Without rows the samples are dropped unread: no grid, so the driver does not evaluate the
   // dense output for them (≈ 11 % of an ERK dispersion flight). Steps never depend on samples;
@@ -272,9 +372,10 @@ FlightResult simulate(const SixDof& sys, const RunOptions& opt, IntegratorSessio
   if (!opt.record_rows && opt.integrator != IntegratorKind::Legacy) p.sample_dt = 0.0;
 
   auto& sum = res.summary;
-  std::vector<double> row;
+  std::vector<double>& row = w.row;
   double max_alt = -1e300, max_alt_t = 0.0;
-  std::vector<double> last_y;
+  std::vector<double>& last_y = w.last_y;
+  last_y.clear();
   double last_t = 0.0;
   int last_mode = 0;
   // The end of the flight: the Final record, or after a failure the last good state.
@@ -290,7 +391,7 @@ FlightResult simulate(const SixDof& sys, const RunOptions& opt, IntegratorSessio
                                              g.distance_m, g.azimuth_rad};
     }
   };
-  Recorder rec = [&](const Record& r) {
+  const auto record = [&](const Record& r) {
     last_y.assign(r.y.begin(), r.y.end());
     last_t = r.t;
     last_mode = r.mode;
@@ -315,7 +416,12 @@ FlightResult simulate(const SixDof& sys, const RunOptions& opt, IntegratorSessio
     if (fp.altitude_m > max_alt) { max_alt = fp.altitude_m; max_alt_t = r.t; }
     if (r.kind == RecordKind::Event && r.event_name) {
       const std::string& name = *r.event_name;
-      res.events.push_back({name, r.t, fp.altitude_m, speed(fp), fp.aero.mach});
+      EventRecord& e = w.events.next(res.events);
+      e.name = name;
+      e.t_s = r.t;
+      e.altitude_m = fp.altitude_m;
+      e.speed_mps = speed(fp);
+      e.mach = fp.aero.mach;
       if (name == "apogee" && (!sum.apogee_from_event || fp.altitude_m > sum.apogee_m)) {
         sum.apogee_from_event = true;
         sum.apogee_m = fp.altitude_m;
@@ -327,7 +433,7 @@ FlightResult simulate(const SixDof& sys, const RunOptions& opt, IntegratorSessio
         sum.liftoff_time_s = r.t;
       } else if (name.rfind("burnout:", 0) == 0) {
         for (auto& st : sum.stages)
-          if ("burnout:" + st.name == name) {
+          if (std::string_view(name).substr(8) == st.name) {  // "burnout:" + the stage's name
             st.burnout_time_s = r.t;
             st.burnout_speed_mps = speed(fp);
             st.burnout_altitude_m = fp.altitude_m;
@@ -342,12 +448,16 @@ FlightResult simulate(const SixDof& sys, const RunOptions& opt, IntegratorSessio
     }
     if (r.kind == RecordKind::Final) fill_final(fp, r.t);
   };
+  // A reference to the lambda: std::function holds it without allocating.
+  const Recorder rec = std::ref(record);
   for (std::size_t i = 0; i < v.stages.size(); ++i) {
-    StageSummary st;
+    StageSummary& st = w.stages.next(sum.stages);
+    std::string name = std::move(st.name);  // every member reset; the name keeps its storage
+    st = StageSummary{};
+    st.name = std::move(name);
     st.name = v.stages[i].name;
     st.failed = v.stages[i].failed;
     st.ignition_time_s = v.stages[i].ignition_time_s;
-    sum.stages.push_back(st);
     sum.propellant_loaded_kg += v.motor_types[v.stages[i].motor_type].propellant_mass_kg * v.stages[i].motor_count;
   }
 
@@ -365,11 +475,16 @@ FlightResult simulate(const SixDof& sys, const RunOptions& opt, IntegratorSessio
     case IntegratorKind::Cvode:
     case IntegratorKind::Erk:
     case IntegratorKind::Rk4: {
-      IntegratorSettings is{opt.integrator, opt.cvode, opt.erk, opt.rk4};
+      IntegratorSettings& is = w.settings;  // assigned member by member: the ERK table name keeps its storage
+      is.kind = opt.integrator;
+      is.cvode = opt.cvode;
+      is.erk = opt.erk;
+      is.rk4 = opt.rk4;
       if (is.rk4.dt_burn <= 0.0) is.rk4.dt_burn = v.sim.dt_burn_s;
       if (is.rk4.dt_coast <= 0.0) is.rk4.dt_coast = v.sim.dt_coast_s;
       try {
-        res.integration = session ? session->integrate(p, is, rec) : integrate(p, is, rec);
+        if (session) session->integrate(p, is, rec, res.integration);
+        else res.integration = integrate(p, is, rec);
       } catch (const OutOfModelRange& e) {
         if (integrator_info(opt.integrator).adaptive) throw;
         step_failed(integrator_name(opt.integrator), e);
@@ -402,7 +517,7 @@ FlightResult simulate(const SixDof& sys, const RunOptions& opt, IntegratorSessio
       break;
     }
   }
-  res.y_final = res.integration.y_final;
+  res.y_final.assign(res.integration.y_final.begin(), res.integration.y_final.end());
   if (res.integration.status == Status::SolverFailure && !res.y_final.empty()) {
     // No Final record after a failure: the summary describes the last good state.
     FlightPoint fp;
@@ -436,7 +551,20 @@ FlightResult simulate(const SixDof& sys, const RunOptions& opt, IntegratorSessio
     sum.message = why + "; the flight is probably diverging (a damping coefficient clp, cmq or cnr of the wrong "
                         "sign?); the trajectory up to there is kept (--step-budget, --event-rows raise the limits)";
   }
+}
+
+}  // namespace
+
+FlightResult simulate(const SixDof& sys, const RunOptions& opt, IntegratorSession* session) {
+  FlightWorkspace::Impl w;
+  FlightResult res;
+  fly(sys, opt, session, w, res);
   return res;
+}
+
+void simulate(const SixDof& sys, const RunOptions& opt, IntegratorSession& session, FlightWorkspace& ws,
+              FlightResult& out) {
+  fly(sys, opt, &session, *ws.impl_, out);
 }
 
 }  // namespace balsim

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <numbers>
 
-#include "balsim/dynamics/six_dof.hpp"
 #include "balsim/error.hpp"
 
 namespace balsim::studies {
@@ -30,16 +29,26 @@ std::vector<double> outcome_values(const Outcome& o) {
   return v;
 }
 
-Outcome FlightEngine::fly(const Vehicle& v) const {
-  Outcome o;
+void Outcome::clear() noexcept {
+  status.clear();
+  reason.clear();
+  impact_x_m = impact_y_m = downrange_m = crossrange_m = ground_range_m = azimuth_deg = 0.0;
+  apogee_m = flight_time_s = impact_speed_mps = max_mach = max_qbar_pa = 0.0;
+  burnout_speed_mps.clear();
+}
+
+void FlightEngine::fly(const Vehicle& v, Outcome& o) const {
+  o.clear();
   o.burnout_speed_mps.assign(v.stages.size(), std::numeric_limits<double>::quiet_NaN());
   try {
-    const SixDof sys(v);
-    const FlightResult r = simulate(sys, opt_, &session_);
-    const FlightSummary& s = r.summary;
+    if (sys_) sys_->assign(v);
+    else sys_ = std::make_unique<SixDof>(v);
+    simulate(*sys_, opt_, session_, workspace_, result_);
+    const FlightSummary& s = result_.summary;
     o.status = s.status;
-    o.reason = s.status == "ok" ? "" : s.status == "time_limit" ? "the time limit ended the flight before impact"
-                                                               : s.message;
+    if (s.status == "ok") o.reason.clear();
+    else if (s.status == "time_limit") o.reason = "the time limit ended the flight before impact";
+    else o.reason = s.message;
     o.impact_x_m = s.range_m;
     o.impact_y_m = s.cross_range_m;
     o.downrange_m = o.impact_x_m * std::cos(az_) + o.impact_y_m * std::sin(az_);
@@ -60,6 +69,11 @@ Outcome FlightEngine::fly(const Vehicle& v) const {
     o.status = "solver_failure";
     o.reason = e.what();
   }
+}
+
+Outcome FlightEngine::fly(const Vehicle& v) const {
+  Outcome o;
+  fly(v, o);
   return o;
 }
 

@@ -50,6 +50,8 @@
 namespace balsim {
 
 inline constexpr std::size_t kMaxStages = 10;
+/// The longest state vector (StateLayout: 13 + the roll angle + one propellant mass per stage).
+inline constexpr std::size_t kMaxStateSize = 14 + kMaxStages;
 
 /// Everything known about one flight point. SI units; frames in the names.
 struct FlightPoint {
@@ -124,6 +126,16 @@ class SixDof final : public OdeSystem {
   /// launch.altitude_m above the atmosphere's ceiling) and builds the models. The vehicle is copied.
   explicit SixDof(const Vehicle& v);
 
+  /// Re-points the system at `v` in place — the one mutation a SixDof has, for a caller that
+  /// flies many vehicles in turn on one thread (studies::FlightEngine): the vehicle is
+  /// copy-assigned and every model rebuilt into its own storage, with the constructor's checks
+  /// in its order. Afterwards the system is exactly what SixDof(v) would be (every evaluation
+  /// bit-identical; nothing of the previous vehicle is kept, no cache). When `v` has the shape
+  /// of the vehicle before it (stage count, table lengths, string lengths no longer) and is
+  /// valid, nothing is allocated. Throws as the constructor; after a throw the system must be
+  /// assigned a valid vehicle before it is used again. Not while another thread evaluates it.
+  void assign(const Vehicle& v);
+
   std::size_t size() const override { return layout_.size; }
   void rhs(double t, ConstVec y, Vec ydot, const Branch& branch) const override;
   void project(Vec y) const override;
@@ -142,6 +154,8 @@ class SixDof final : public OdeSystem {
 
   /// Initial state vector and launch mode (Held / Sliding / Free) from the vehicle's launch spec.
   std::vector<double> initial_state() const;
+  /// The same into `y` (size() values; std::invalid_argument otherwise). No allocation.
+  void initial_state(Vec y) const;
   LaunchMode initial_mode() const;
 
   const Vehicle& vehicle() const noexcept { return vehicle_; }
@@ -157,6 +171,9 @@ class SixDof final : public OdeSystem {
   /// InputError unless the launch state lies inside every model's range and gives a finite
   /// derivative: launch.altitude_m in the atmosphere's flight range, finite forces at t = 0.
   void check_launch_state() const;
+  /// The constructor's and assign()'s common part, after the vehicle and the environment
+  /// models are in place: validation, the mass and propulsion models, the launch checks.
+  void build();
   /// rhs_only: output-only quantities (fp.euler) are skipped (rhs(), evaluate_dynamics()).
   void evaluate_impl(double t, ConstVec y, const Branch& branch, FlightPoint& fp, Vec ydot,
                      const SuppliedTerms* supplied, bool rhs_only = false) const;

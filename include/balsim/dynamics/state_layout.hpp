@@ -34,6 +34,8 @@ struct StateLayout {
   std::size_t size = 13;
   AttitudeRep attitude = AttitudeRep::Quaternion;
 
+  bool operator==(const StateLayout&) const = default;
+
   static StateLayout make(AttitudeRep rep, Formulation f, std::size_t n_stages) {
     StateLayout L;
     L.attitude = rep;

@@ -23,6 +23,10 @@ class IntegratorSession {
 
   /// As balsim::integrate(p, s, rec), on the session's objects.
   IntegrationResult integrate(const Problem& p, const IntegratorSettings& s, const Recorder& rec);
+  /// The same into `out`, reusing its storage (message, y_final, the event hits): a run like
+  /// the one before — same settings, problem size, event count, no more events recorded —
+  /// allocates nothing in the session, the driver or the stepper (tests/test_flight_allocations.cpp).
+  void integrate(const Problem& p, const IntegratorSettings& s, const Recorder& rec, IntegrationResult& out);
   /// Steppers created so far (1 after any number of runs with unchanged settings).
   long steppers_created() const noexcept;
 

@@ -69,6 +69,9 @@ class Aerodynamics {
   /// and no_fin_roll_arm (the pseudo-fin force has no roll moment about the cg), the 1983
   /// listing's switches (legacy/listing_physics.hpp).
   explicit Aerodynamics(const AeroSpec& spec, const ListingPhysics& listing = {});
+  /// The same model rebuilt in place (SixDof::assign): the Mach table's storage is reused, so
+  /// a table no longer than the one it replaces allocates nothing.
+  void assign(const AeroSpec& spec, const ListingPhysics& listing = {});
   void evaluate(const AeroInput& in, AeroOutput& out) const noexcept;
   /// The Mach numbers M_k > 0 at which the interpolated coefficients' slope dC/dM jumps (any
   /// of C_D, C_Nα, C_Nβ, x_ac): the interior breakpoints where adjacent segments' slopes differ
@@ -81,8 +84,8 @@ class Aerodynamics {
 
  private:
   AeroSpec spec_;
-  double cy_alpha_fin_, cz_alpha_fin_, cy0_fin_, cz0_fin_, sin_pf_, cos_pf_;
-  double l_p_, l_q_, l_r_;  ///< damping reference lengths (roll, pitch, yaw) [m]
+  double cy_alpha_fin_ = 0.0, cz_alpha_fin_ = 0.0, cy0_fin_ = 0.0, cz0_fin_ = 0.0, sin_pf_ = 0.0, cos_pf_ = 1.0;
+  double l_p_ = 0.0, l_q_ = 0.0, l_r_ = 0.0;  ///< damping reference lengths (roll, pitch, yaw) [m]
   bool extrapolate_mach_ = false, fin_roll_arm_ = true;
 };
 

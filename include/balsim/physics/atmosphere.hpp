@@ -116,6 +116,9 @@ class Atmosphere {
   /// Legacy1962 formulas with RE = 20855531 ft, ρ = 6.75976e-6·p/T slug/ft³, a = 65.7688·√T
   /// ft/s, exactly converted), pressure_by_temperature_deviation, table_extrapolation.
   explicit Atmosphere(const AtmosphereSpec& spec, const ListingPhysics& listing = {});
+  /// The same model rebuilt in place (SixDof::assign): the deviation tables' storage is
+  /// reused, so tables no longer than those they replace allocate nothing. Throws as the constructor.
+  void assign(const AtmosphereSpec& spec, const ListingPhysics& listing = {});
 
   /// State at geometric altitude h_asl_m [m], with the deviations applied.
   /// Throws OutOfModelRange (a std::domain_error) outside [min_altitude_m(), max_altitude_m()] (see header).
@@ -157,8 +160,8 @@ class Atmosphere {
   double dev_t(double h) const;
   double dev_p(double h) const;
 
-  AtmosphereModel model_;
-  double re_m_, density_, sound_, zero_t_m_;  ///< Legacy1962 constants (the report's or the listing's)
+  AtmosphereModel model_ = AtmosphereModel::US1976;
+  double re_m_ = 0.0, density_ = 0.0, sound_ = 0.0, zero_t_m_ = 0.0;  ///< Legacy1962 constants (the report's or the listing's)
   bool p_by_t_ = false;
   Extrapolation ex_ = Extrapolation::Clamp;
   std::vector<double> dev_alt_m_, dev_t_pct_, dev_p_pct_;

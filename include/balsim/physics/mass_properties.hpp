@@ -69,6 +69,10 @@ class MassModel {
  public:
   /// Throws InputError for a bad motor type index / motor count or negative masses.
   explicit MassModel(const Vehicle& v);
+  /// The same model rebuilt in place for `v` (SixDof::assign): every table keeps its storage,
+  /// so a vehicle with no more stages than the one before allocates nothing. Throws as the
+  /// constructor.
+  void assign(const Vehicle& v);
 
   std::size_t stage_count() const noexcept { return stages_.size(); }
 
@@ -122,7 +126,9 @@ class MassModel {
                bool flowing, MassProperties& out, std::span<const double> fsmot_per_stage = {}) const;
   /// The propellant masses of the staging sequence (max_staging_asymmetry()): full, then after
   /// each ignition group (in ignition order; failed stages stay full).
-  std::vector<std::vector<double>> staging_sequence() const;
+  /// Returns the number of configurations; configuration k is seq[k·n … k·n + n−1] (n stages).
+  /// `order`: work space. Both keep their storage (no allocation when they are large enough).
+  std::size_t staging_sequence(std::vector<double>& seq, std::vector<std::size_t>& order) const;
 
   /// fixed_J_ as the listing sums it (multi_motor_simplifications): no products from the cases
   /// of a stage with NMOT ≠ 1 (statement 519 skipped).
@@ -134,6 +140,9 @@ class MassModel {
   /// configuration k, coast_[k] its mass properties without flow; the last one first in the lookup.
   std::vector<double> coast_prop_;
   std::vector<MassProperties> coast_;
+  /// assign()'s work space (the staging sequence, its order, zero flows), kept for the next one.
+  std::vector<double> work_prop_, work_flow_;
+  std::vector<std::size_t> work_order_;
 };
 
 }  // namespace balsim

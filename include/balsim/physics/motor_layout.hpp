@@ -66,5 +66,7 @@ struct StageLayout {
 /// The mirrored motor is built by negating y and z exactly (≡ φ + π, without the rounding
 /// of cos(φ + π)), so mirrored contributions cancel to the last bit.
 StageLayout expand_stage(const Stage& stage, std::string_view key = "stage");
+/// The same with the key `stages[index]`, built only when it throws (no allocation otherwise).
+StageLayout expand_stage(const Stage& stage, std::size_t index);
 
 }  // namespace balsim

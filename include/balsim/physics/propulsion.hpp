@@ -85,6 +85,10 @@ class Propulsion {
   /// motor count, a thrust table with < 2 points, not starting at 0, not strictly increasing
   /// or with negative thrust, Isp ≤ 0, CTHRT ≤ 0, CTHR < 0 or negative propellant.
   explicit Propulsion(const Vehicle& v);
+  /// The same model rebuilt in place for `v` (SixDof::assign): every stage's tables keep their
+  /// storage, so a vehicle with the same stages and table lengths allocates nothing (the
+  /// listing's thrust_angles_swapped copies each Stage). Throws as the constructor.
+  void assign(const Vehicle& v);
 
   std::size_t stage_count() const noexcept { return stages_.size(); }
 
@@ -115,6 +119,8 @@ class Propulsion {
   /// Every ignition, burnout, exhaustion and table breakpoint t_ig + CTHRT·τ_k of the
   /// non-failed stages, sorted; times closer than 1e-12·max(1, |t|) are merged (the first kept).
   std::vector<double> discontinuity_times() const;
+  /// The same into `out` (its storage reused).
+  void discontinuity_times(std::vector<double>& out) const;
 
   /// +inf for a failed stage (it never ignites).
   double ignition_time(std::size_t i) const;

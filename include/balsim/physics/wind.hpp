@@ -31,6 +31,9 @@ class Wind {
   /// components); throws InputError naming the offending field.
   /// listing.table_extrapolation: the table is extrapolated linearly beyond its ends (INTEQ).
   explicit Wind(const WindSpec& spec, const ListingPhysics& listing = {});
+  /// The same model rebuilt in place (SixDof::assign): the tables' storage is reused, so a
+  /// table no longer than the one it replaces allocates nothing. Throws as the constructor.
+  void assign(const WindSpec& spec, const ListingPhysics& listing = {});
 
   /// (W1, W2, W3) in F_I [m/s] at geometric altitude h_asl_m [m]. Throws
   /// OutOfModelRange (a std::domain_error) for a non-finite altitude.
@@ -45,7 +48,7 @@ class Wind {
 
  private:
   std::vector<double> alt_m_, w1_, w2_, w3_;
-  bool calm_;
+  bool calm_ = true;
   Extrapolation ex_ = Extrapolation::Clamp;
 };
 

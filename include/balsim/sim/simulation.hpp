@@ -16,6 +16,7 @@
 #pragma once
 
 #include <cmath>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -158,11 +159,35 @@ Problem make_problem(const SixDof& sys, double sample_dt, const KinkSettings& ki
 
 class IntegratorSession;
 
+/// What simulate() builds for a flight besides its result — the Problem (initial state, time
+/// events, the state events' closures), the integrator settings, the recorder's buffers —
+/// kept for the next flight on the same thread (studies::FlightEngine). Opaque; it holds no
+/// result, and changes none: a flight on a workspace is bit-identical to a fresh simulate().
+class FlightWorkspace {
+ public:
+  FlightWorkspace();
+  ~FlightWorkspace();
+  FlightWorkspace(FlightWorkspace&&) noexcept;
+  FlightWorkspace& operator=(FlightWorkspace&&) noexcept;
+  struct Impl;
+
+ private:
+  std::unique_ptr<Impl> impl_;
+  friend void simulate(const SixDof&, const RunOptions&, IntegratorSession&, FlightWorkspace&, FlightResult&);
+};
+
 /// Runs one flight. Never throws for a solver failure (status "solver_failure", rows kept);
 /// throws InputError for an invalid vehicle and propagates exceptions from the model.
 /// `session` (optional; cvode, erk, rk4): the integrator objects of earlier flights are
 /// re-initialised instead of created (balsim/integrators/session.hpp); same results.
 FlightResult simulate(const SixDof& sys, const RunOptions& opt, IntegratorSession* session = nullptr);
+/// The same flight into `out` on the workspace's, the session's and `out`'s own storage: the
+/// same results bit for bit. With opt.record_rows false and a flight like the one before (same
+/// settings, vehicle shape, no more events, stages, warnings), it allocates nothing — only a
+/// failure's message, kink events (KinkSettings::mach: the kink list) and rows (record_rows)
+/// do (tests/test_flight_allocations.cpp).
+void simulate(const SixDof& sys, const RunOptions& opt, IntegratorSession& session, FlightWorkspace& ws,
+              FlightResult& out);
 
 const char* integrator_name(IntegratorKind k);
 

@@ -1,16 +1,28 @@
 // balsim — one dispersed flight as a study needs it: the outcomes only.
 //
-// A FlightEngine belongs to one thread. It builds the SixDof system for each vehicle and calls
-// simulate() with RunOptions::record_rows = false (no trajectory rows: only the start, the
-// events and the end are evaluated) on its own IntegratorSession: after the first flight on a
-// thread no SUNDIALS object is created — each flight re-initialises the same ones
-// (balsim/integrators/session.hpp), with results bit-identical to a fresh flight's.
+// A FlightEngine belongs to one thread and keeps everything one flight needs, re-used from
+// flight to flight: the SixDof system (re-pointed at each vehicle by SixDof::assign, its models
+// rebuilt into their own storage), the Problem with its event closures and the recorder's
+// buffers (FlightWorkspace), the FlightResult, and the IntegratorSession — after the first
+// flight on a thread no SUNDIALS object is created, each flight re-initialises the same ones
+// (balsim/integrators/session.hpp). It calls simulate() with RunOptions::record_rows = false
+// (no trajectory rows: only the start, the events and the end are evaluated).
+//
+// "Allocates nothing after the first": fly(v, out) makes no heap allocation when `v` has the
+// shape of a vehicle flown before on this engine (stage count, table lengths, names no longer)
+// and the flight records no more events than before — any dispersed scalar, wind or
+// atmosphere values, a stage's failure mode (tests/test_flight_allocations.cpp counts them).
+// What may allocate: a vehicle of a new shape; an invalid vehicle or a failed flight (the error
+// message); kink events (KinkSettings::mach); the listing physics' thrust_angles_swapped. No
+// cache changes a result: every outcome is bit-identical to a fresh SixDof(v) + simulate().
 #pragma once
 
 #include <limits>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "balsim/dynamics/six_dof.hpp"
 #include "balsim/integrators/session.hpp"
 #include "balsim/model/vehicle.hpp"
 #include "balsim/sim/simulation.hpp"
@@ -29,6 +41,8 @@ struct Outcome {
   double flight_time_s = 0.0, impact_speed_mps = 0.0, max_mach = 0.0, max_qbar_pa = 0.0;
   std::vector<double> burnout_speed_mps;  ///< per stage; NaN when the stage did not burn out
   bool ok() const { return status == "ok"; }
+  /// Every member as a default Outcome's, the strings' and the vector's storage kept.
+  void clear() noexcept;
 };
 
 /// Column names and units of Outcome in samples.csv (after the status columns), for `stages`.
@@ -42,9 +56,12 @@ class FlightEngine {
   FlightEngine(RunOptions opt, double nominal_azimuth_rad) : opt_(std::move(opt)), az_(nominal_azimuth_rad) {
     opt_.record_rows = false;
   }
-  /// Flies `v`. Never throws for a bad vehicle or a solver failure: those are outcomes.
-  /// const: the session is a cache of integrator objects that changes no result (one engine
-  /// per thread: fly() is not thread-safe).
+  /// Flies `v` into `out` (every member overwritten; its strings and burnout vector keep their
+  /// storage). Never throws for a bad vehicle or a solver failure: those are outcomes.
+  /// const: the engine's system, workspace, result and session are storage that changes no
+  /// result (one engine per thread: fly() is not thread-safe).
+  void fly(const Vehicle& v, Outcome& out) const;
+  /// The same, returning a new Outcome.
   Outcome fly(const Vehicle& v) const;
   const RunOptions& options() const { return opt_; }
   const IntegratorSession& session() const { return session_; }
@@ -52,6 +69,9 @@ class FlightEngine {
  private:
   RunOptions opt_;
   double az_;
+  mutable std::unique_ptr<SixDof> sys_;  ///< assigned each vehicle in turn (null before the first)
+  mutable FlightWorkspace workspace_;
+  mutable FlightResult result_;
   mutable IntegratorSession session_;
 };
 

@@ -1,0 +1,55 @@
+// balsim — storage kept between runs: a vector's elements (with their strings and vectors)
+// parked while the vector is empty and handed back, in their old positions, as it refills.
+//
+// A study flies thousands of flights per thread, each producing a list of events and stages
+// whose strings and state vectors would otherwise be allocated afresh for every flight. A
+// Recycler keeps them: recycle(v) empties v into the spares, next(v) appends the element that
+// held that position before (or a new one). Refilling v to no more elements than before
+// allocates nothing, provided each element's contents fit the storage it brought back. The
+// caller sets every member of the element next() returns (it holds the old values).
+#pragma once
+
+#include <utility>
+#include <vector>
+
+namespace balsim {
+
+template <class T>
+class Recycler {
+ public:
+  /// Moves every element of v to the spares (v ends empty, its capacity kept).
+  void recycle(std::vector<T>& v) {
+    if (spare_.capacity() < spare_.size() + v.size()) spare_.reserve(2 * (spare_.size() + v.size()));
+    while (!v.empty()) {  // from the back, so that the spares' back is v's first element
+      spare_.push_back(std::move(v.back()));
+      v.pop_back();
+    }
+  }
+  /// Once, on a recycler that has never held anything (v empty too): makes `n` spare elements,
+  /// each passed to `init` (which reserves their storage), so that the first runs already
+  /// refill up to n elements without allocating.
+  template <class Init>
+  void prepare(const std::vector<T>& v, std::size_t n, Init init) {
+    if (!spare_.empty() || !v.empty()) return;
+    spare_.resize(n);
+    for (T& e : spare_) init(e);
+  }
+  /// Appends to v the spare element that held this position (a default one if none) and
+  /// returns it: its members hold stale values, to be overwritten.
+  T& next(std::vector<T>& v) {
+    if (spare_.empty()) {
+      v.emplace_back();
+      // Room for every element to come back: recycle() then never allocates.
+      if (spare_.capacity() < v.size()) spare_.reserve(v.capacity());
+    } else {
+      v.push_back(std::move(spare_.back()));
+      spare_.pop_back();
+    }
+    return v.back();
+  }
+
+ private:
+  std::vector<T> spare_;
+};
+
+}  // namespace balsim

@@ -1,0 +1,235 @@
+// studies::FlightEngine: a dispersed flight allocates nothing after the first, and its outcome
+// is bit-identical to a fresh SixDof + simulate() of the same vehicle.
+//
+// "Nothing" is counted, not inferred: this executable replaces the global operator new (every
+// form) with one that counts the calls made while a thread-local flag is set — only around
+// fly(v, out) — and forwards to malloc. SUNDIALS allocates with malloc (not counted): that it
+// creates no object after the first flight is tests/test_integrator_session.cpp's check.
+// BALSIM_ALLOC_TRACE=1 in the environment prints the stack of each counted allocation.
+#define BOOST_TEST_MODULE flight_allocations
+#include <boost/test/unit_test.hpp>
+
+#include <execinfo.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <new>
+#include <string>
+
+#include "balsim/dynamics/six_dof.hpp"
+#include "balsim/integrators/accuracy.hpp"
+#include "balsim/io/vehicle_yaml.hpp"
+#include "balsim/sim/simulation.hpp"
+#include "balsim/studies/flight_engine.hpp"
+
+// The replacements below pair malloc with free; GCC's check cannot see through them.
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+
+namespace {
+thread_local bool g_counting = false;
+thread_local long g_news = 0;
+const bool g_trace = std::getenv("BALSIM_ALLOC_TRACE") != nullptr;
+
+void* counted(std::size_t n, std::size_t align = 0) {
+  if (g_counting) {
+    ++g_news;
+    if (g_trace) {
+      g_counting = false;
+      void* frames[32];
+      const int k = backtrace(frames, 32);
+      static const char kHeader[] = "== counted allocation\n";
+      (void)!write(2, kHeader, sizeof kHeader - 1);
+      backtrace_symbols_fd(frames, k, 2);
+      g_counting = true;
+    }
+  }
+  if (n == 0) n = 1;
+  void* p = align > alignof(std::max_align_t) ? std::aligned_alloc(align, (n + align - 1) / align * align) : std::malloc(n);
+  return p;
+}
+}  // namespace
+
+void* operator new(std::size_t n) {
+  if (void* p = counted(n)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t n) {
+  if (void* p = counted(n)) return p;
+  throw std::bad_alloc();
+}
+void* operator new(std::size_t n, const std::nothrow_t&) noexcept { return counted(n); }
+void* operator new[](std::size_t n, const std::nothrow_t&) noexcept { return counted(n); }
+void* operator new(std::size_t n, std::align_val_t a) {
+  if (void* p = counted(n, static_cast<std::size_t>(a))) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t n, std::align_val_t a) {
+  if (void* p = counted(n, static_cast<std::size_t>(a))) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+
+using namespace balsim;
+using studies::FlightEngine;
+using studies::Outcome;
+
+namespace {
+
+/// Operator-new calls made by fly(v, out).
+long news_in_fly(const FlightEngine& engine, const Vehicle& v, Outcome& out) {
+  g_news = 0;
+  g_counting = true;
+  engine.fly(v, out);
+  g_counting = false;
+  return g_news;
+}
+
+Vehicle load(const char* name) {
+  Vehicle v = load_vehicle_file(std::string(BALSIM_SOURCE_DIR) + "/vehicles/" + name + ".yaml").vehicle;
+  // A wind profile (none in the shipped files), so that dispersed wind values are flown.
+  v.wind.alt_m = {0.0, 2000.0, 8000.0};
+  v.wind.w1_mps = {2.0, 6.0, 12.0};
+  v.wind.w2_mps = {-1.0, 3.0, 5.0};
+  v.wind.w3_mps = {0.0, 0.0, 0.0};
+  return v;
+}
+
+/// Dispersed copy k of `base`: several scalar fields changed, the shape (stages, tables) not.
+Vehicle dispersed(const Vehicle& base, int k) {
+  Vehicle v = base;
+  const double f = 1.0 + 0.01 * k;
+  v.airframe.mass_kg *= f;
+  v.airframe.cg.x_m *= 1.0 + 0.002 * k;
+  for (auto& m : v.motor_types) m.thrust_factor *= 1.0 - 0.005 * k;
+  v.launch.theta0_rad -= 0.01 * k;
+  v.wind.w1_mps[1] += 0.7 * k;
+  v.wind.w2_mps[2] -= 0.4 * k;
+  return v;
+}
+
+/// Are a and b the same double (NaN equals NaN: a stage that did not burn out)?
+bool same(double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); }
+
+/// The engine's outcome against a fresh SixDof(v) + simulate() of the same vehicle, on every
+/// double with == (no tolerance: the engine must change no bit).
+void require_fresh(const Outcome& o, const Vehicle& v, const RunOptions& opt, double az) {
+  RunOptions fresh_opt = opt;
+  fresh_opt.record_rows = false;  // as the engine flies it
+  std::string status, reason;
+  FlightSummary s;
+  try {
+    const SixDof sys(v);
+    s = simulate(sys, fresh_opt).summary;
+    status = s.status;
+    reason = status == "ok" ? "" : status == "time_limit" ? "the time limit ended the flight before impact" : s.message;
+  } catch (const InputError& e) {
+    status = "invalid";
+    reason = e.what();
+  }
+  BOOST_REQUIRE_EQUAL(o.status, status);
+  BOOST_REQUIRE_EQUAL(o.reason, reason);
+  if (status == "invalid") return;
+  BOOST_TEST(o.impact_x_m == s.range_m);
+  BOOST_TEST(o.impact_y_m == s.cross_range_m);
+  BOOST_TEST(o.downrange_m == s.range_m * std::cos(az) + s.cross_range_m * std::sin(az));
+  BOOST_TEST(o.crossrange_m == -s.range_m * std::sin(az) + s.cross_range_m * std::cos(az));
+  BOOST_TEST(o.ground_range_m == std::hypot(s.range_m, s.cross_range_m));
+  BOOST_TEST(o.apogee_m == s.apogee_m);
+  BOOST_TEST(o.flight_time_s == s.flight_time_s);
+  BOOST_TEST(o.impact_speed_mps == s.impact_speed_mps);
+  BOOST_TEST(o.max_mach == s.max_mach);
+  BOOST_TEST(o.max_qbar_pa == s.max_qbar_pa);
+  BOOST_REQUIRE_EQUAL(o.burnout_speed_mps.size(), s.stages.size());
+  for (std::size_t i = 0; i < s.stages.size(); ++i)
+    BOOST_TEST(same(o.burnout_speed_mps[i], s.stages[i].burnout_speed_mps.value_or(std::nan(""))));
+}
+
+RunOptions options(IntegratorKind kind) {
+  RunOptions o;
+  o.integrator = kind;
+  // The dispersion preset for the adaptive methods (ERK: its Cash–Karp table), the dispersion
+  // runner's setting; RK4 at the vehicle files' steps.
+  if (kind != IntegratorKind::Rk4) apply_accuracy(*accuracy_preset("dispersion"), o.cvode, o.erk);
+  return o;
+}
+
+void check(const char* vehicle, IntegratorKind kind) {
+  BOOST_TEST_CONTEXT(vehicle << ", " << integrator_name(kind)) {
+    const Vehicle base = load(vehicle);
+    const RunOptions opt = options(kind);
+    const double az = base.launch.psi0_rad;
+    const FlightEngine engine(opt, az);
+    Outcome out;
+    engine.fly(base, out);  // the first flight: allocates the engine's storage
+    BOOST_REQUIRE_MESSAGE(out.ok(), out.status << ": " << out.reason);
+    require_fresh(out, base, opt, az);
+    double first_x = out.impact_x_m;
+    for (int k = 1; k <= 5; ++k) {
+      const Vehicle v = dispersed(base, k);
+      const long news = news_in_fly(engine, v, out);
+      BOOST_TEST(news == 0, "dispersed flight " << k << ": " << news << " allocations");
+      BOOST_REQUIRE_MESSAGE(out.ok(), out.status << ": " << out.reason);
+      BOOST_TEST(out.impact_x_m != first_x);  // a different flight really was flown
+      require_fresh(out, v, opt, az);
+    }
+    // An invalid vehicle in the middle (it allocates: the error message), then a good one.
+    Vehicle bad = dispersed(base, 2);
+    bad.airframe.mass_kg = -1.0;
+    engine.fly(bad, out);
+    BOOST_TEST(out.status == "invalid");
+    require_fresh(out, bad, opt, az);
+    const Vehicle after = dispersed(base, 3);
+    BOOST_TEST(news_in_fly(engine, after, out) == 0, "the flight after an invalid vehicle");
+    require_fresh(out, after, opt, az);
+    // A stage that fails (never ignites): fewer time events, the same storage. (Not on the
+    // non-rolling crv7_bats: a full pair left with the other burnt out is not axisymmetric, an
+    // invalid vehicle for that formulation — the invalid case above.)
+    if (base.sim.formulation != Formulation::Nonrolling) {
+      Vehicle failed = dispersed(base, 4);
+      failed.stages.back().failed = true;
+      BOOST_TEST(news_in_fly(engine, failed, out) == 0, "a failed stage: " << out.status << " " << out.reason);
+      BOOST_TEST(out.status != "invalid");
+      require_fresh(out, failed, opt, az);
+    }
+    // A flight that fails (forces overflow in a wind rising to 1e300 m/s: status model_range,
+    // a message: it may allocate), then a good one.
+    Vehicle blowup = dispersed(base, 1);
+    blowup.wind.w1_mps[1] = 1e300;
+    engine.fly(blowup, out);
+    BOOST_TEST(!out.ok());
+    require_fresh(out, blowup, opt, az);
+    const Vehicle last = dispersed(base, 5);
+    BOOST_TEST(news_in_fly(engine, last, out) == 0, "the flight after a failed flight");
+    BOOST_REQUIRE(out.ok());
+    require_fresh(out, last, opt, az);
+  }
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(the_counter_counts) {
+  // Without it every "0" below would hold vacuously: a fresh engine's first flight allocates
+  // its system, problem and result.
+  const FlightEngine engine(options(IntegratorKind::Cvode), 0.0);
+  Outcome out;
+  BOOST_TEST(news_in_fly(engine, load("mk66"), out) > 10);
+}
+
+BOOST_AUTO_TEST_CASE(robot9_cvode) { check("robot9", IntegratorKind::Cvode); }
+BOOST_AUTO_TEST_CASE(robot9_erk) { check("robot9", IntegratorKind::Erk); }
+BOOST_AUTO_TEST_CASE(robot9_rk4) { check("robot9", IntegratorKind::Rk4); }
+BOOST_AUTO_TEST_CASE(mk66_cvode) { check("mk66", IntegratorKind::Cvode); }
+BOOST_AUTO_TEST_CASE(mk66_erk) { check("mk66", IntegratorKind::Erk); }
+BOOST_AUTO_TEST_CASE(mk66_rk4) { check("mk66", IntegratorKind::Rk4); }
+BOOST_AUTO_TEST_CASE(crv7_bats_cvode) { check("crv7_bats", IntegratorKind::Cvode); }
+BOOST_AUTO_TEST_CASE(crv7_bats_erk) { check("crv7_bats", IntegratorKind::Erk); }
+BOOST_AUTO_TEST_CASE(crv7_bats_rk4) { check("crv7_bats", IntegratorKind::Rk4); }
