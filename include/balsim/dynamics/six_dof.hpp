@@ -1,7 +1,10 @@
 // balsim — the 6-DOF right-hand side: one pure state-vector function (SM 1081 §2.3).
 //
 // `SixDof` owns the immutable models built from a validated Vehicle and implements
-// OdeSystem::rhs as a const function of (t, y, branch). `evaluate()` computes every
+// OdeSystem::rhs as a const function of (t, y, branch). Its one mutation is assign(v), which
+// re-points it at another vehicle in place (models rebuilt into their own storage; no
+// allocation for a vehicle of the same shape) — between two assignments it is as immutable as
+// one constructed from that vehicle, and every evaluation is bit-identical to it. `evaluate()` computes every
 // derived quantity of a flight point (forces, moments, angles, mass properties,
 // atmosphere) — the rhs and the output writers both call it, so what is written is
 // exactly what was integrated.
