@@ -100,6 +100,10 @@ Vehicle load(const char* name) {
   v.wind.w1_mps = {2.0, 6.0, 12.0};
   v.wind.w2_mps = {-1.0, 3.0, 5.0};
   v.wind.w3_mps = {0.0, 0.0, 0.0};
+  // And a non-standard day (percentage deviations), so that dispersed deviations are flown.
+  v.atmosphere.dev_alt_m = {0.0, 5000.0, 20000.0};
+  v.atmosphere.dev_temperature_pct = {1.0, -2.0, 0.5};
+  v.atmosphere.dev_pressure_pct = {0.5, 1.0, -1.0};
   return v;
 }
 
@@ -113,6 +117,8 @@ Vehicle dispersed(const Vehicle& base, int k) {
   v.launch.theta0_rad -= 0.01 * k;
   v.wind.w1_mps[1] += 0.7 * k;
   v.wind.w2_mps[2] -= 0.4 * k;
+  v.atmosphere.dev_temperature_pct[1] += 0.3 * k;
+  v.atmosphere.dev_pressure_pct[0] -= 0.2 * k;
   return v;
 }
 
@@ -153,19 +159,20 @@ void require_fresh(const Outcome& o, const Vehicle& v, const RunOptions& opt, do
     BOOST_TEST(same(o.burnout_speed_mps[i], s.stages[i].burnout_speed_mps.value_or(std::nan(""))));
 }
 
-RunOptions options(IntegratorKind kind) {
+RunOptions options(IntegratorKind kind, const char* erk_table = nullptr) {
   RunOptions o;
   o.integrator = kind;
   // The dispersion preset for the adaptive methods (ERK: its Cash–Karp table), the dispersion
   // runner's setting; RK4 at the vehicle files' steps.
   if (kind != IntegratorKind::Rk4) apply_accuracy(*accuracy_preset("dispersion"), o.cvode, o.erk);
+  if (erk_table != nullptr) o.erk.table = erk_table;
   return o;
 }
 
-void check(const char* vehicle, IntegratorKind kind) {
-  BOOST_TEST_CONTEXT(vehicle << ", " << integrator_name(kind)) {
+void check(const char* vehicle, IntegratorKind kind, const char* erk_table = nullptr) {
+  BOOST_TEST_CONTEXT(vehicle << ", " << integrator_name(kind) << (erk_table ? erk_table : "")) {
     const Vehicle base = load(vehicle);
-    const RunOptions opt = options(kind);
+    const RunOptions opt = options(kind, erk_table);
     const double az = base.launch.psi0_rad;
     const FlightEngine engine(opt, az);
     Outcome out;
@@ -227,6 +234,8 @@ BOOST_AUTO_TEST_CASE(the_counter_counts) {
 BOOST_AUTO_TEST_CASE(robot9_cvode) { check("robot9", IntegratorKind::Cvode); }
 BOOST_AUTO_TEST_CASE(robot9_erk) { check("robot9", IntegratorKind::Erk); }
 BOOST_AUTO_TEST_CASE(robot9_rk4) { check("robot9", IntegratorKind::Rk4); }
+// ERK with `balsim run`'s default table (Dormand–Prince) instead of the preset's Cash–Karp.
+BOOST_AUTO_TEST_CASE(robot9_erk_dormand_prince) { check("robot9", IntegratorKind::Erk, ErkSettings{}.table.c_str()); }
 BOOST_AUTO_TEST_CASE(mk66_cvode) { check("mk66", IntegratorKind::Cvode); }
 BOOST_AUTO_TEST_CASE(mk66_erk) { check("mk66", IntegratorKind::Erk); }
 BOOST_AUTO_TEST_CASE(mk66_rk4) { check("mk66", IntegratorKind::Rk4); }
