@@ -62,10 +62,11 @@ class Driver {
     res_.y_final.clear();
     res_.mode_final = 0;
     buf_.spare_hits.recycle(res_.events);
-    buf_.spare_hits.prepare(res_.events, kPreparedEvents, [this](EventHit& h) {
-      h.name.reserve(kEventNameRoom);
-      h.y.reserve(n_);
-    });
+    if (ws_ != nullptr)  // storage kept between runs (IntegratorSession): room made once
+      buf_.spare_hits.prepare(res_.events, kPreparedEvents, [this](EventHit& h) {
+        h.name.reserve(kEventNameRoom);
+        h.y.reserve(n_);
+      });
     res_.stats = SolverStats{};
     sorted_time_events(p, buf_.time_events);
     buf_.y_good.assign(n_, 0.0);

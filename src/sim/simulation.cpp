@@ -196,6 +196,9 @@ namespace {
 
 /// What build_problem() keeps of a flight's Problem for the next one (FlightWorkspace).
 struct ProblemStore {
+  /// Kept for further flights (a FlightWorkspace): room is made for what later flights may
+  /// need (event names); false for one flight (make_problem(), simulate() without a workspace).
+  bool keep = true;
   std::shared_ptr<FlightEvents> events;  ///< shared with the state events' closures
   std::optional<StateLayout> layout;     ///< that of state_names / state_groups
   std::vector<double> named, discontinuities;
@@ -236,7 +239,7 @@ void build_problem(const SixDof& sys, double sample_dt, const KinkSettings& kink
   const auto add = [&](double t) -> TimeEvent& {
     TimeEvent& e = st.spare_time_events.next(p.time_events);
     e.t = t;
-    if (e.name.capacity() < kEventNameRoom) e.name.reserve(kEventNameRoom);
+    if (st.keep && e.name.capacity() < kEventNameRoom) e.name.reserve(kEventNameRoom);
     e.name.clear();
     e.terminal = false;
     e.handler = nullptr;
@@ -308,6 +311,7 @@ void build_problem(const SixDof& sys, double sample_dt, const KinkSettings& kink
 Problem make_problem(const SixDof& sys, double sample_dt, const KinkSettings& kinks) {
   Problem p;
   ProblemStore st;
+  st.keep = false;
   build_problem(sys, sample_dt, kinks, p, st);
   return p;
 }
@@ -342,7 +346,7 @@ void clear_result(FlightResult& res, FlightWorkspace::Impl& w) {
   res.row_state.clear();
   res.row_mode.clear();
   w.events.recycle(res.events);
-  w.events.prepare(res.events, kPreparedEvents, [](EventRecord& e) { e.name.reserve(kEventNameRoom); });
+  if (w.store.keep) w.events.prepare(res.events, kPreparedEvents, [](EventRecord& e) { e.name.reserve(kEventNameRoom); });
   FlightSummary& sum = res.summary;
   std::string status = std::move(sum.status), message = std::move(sum.message);
   std::vector<StageSummary> stages = std::move(sum.stages);
@@ -557,6 +561,7 @@ void fly(const SixDof& sys, const RunOptions& opt, IntegratorSession* session, F
 
 FlightResult simulate(const SixDof& sys, const RunOptions& opt, IntegratorSession* session) {
   FlightWorkspace::Impl w;
+  w.store.keep = false;  // one flight: no room made for others
   FlightResult res;
   fly(sys, opt, session, w, res);
   return res;
