@@ -1,9 +1,10 @@
 // A dispersion sample allocates nothing after the first (docs/dispersion.md, "How a sample is
-// drawn and applied"): global operator new is replaced here by a counting one, and for the
+// drawn and applied"): global operator new is replaced here by a counting one (tests/counting_new.hpp), and for the
 // robot9, mk66 and crv7_bats dispersion specs (plus robot9 with failure modes in most samples,
-// so that early burnouts and no-ignitions are drawn and undone) draw_sample + apply_draw into a
-// SampleWorkspace + format_sample_line of samples 1..N-1 must make no allocation at all. The
-// flights between them are not counted (FlightEngine is another part's). Each in-place vehicle
+// so that early burnouts and no-ignitions are drawn and undone) a whole sample as the Monte Carlo
+// runner's worker makes it — draw_sample + apply_draw into a SampleWorkspace, the flight
+// (FlightEngine::fly into a kept Outcome, the study's default ERK settings) and
+// format_sample_line — must make no allocation at all for samples 1..N-1. Each in-place vehicle
 // must equal the by-value path's fresh copy of the nominal with the same draw applied, on every
 // field a draw changes, and each line must equal the one samples.csv has always had (formatted
 // here independently, as "{:.17g}" per number and the reason quoted).
@@ -15,65 +16,20 @@
 #include <cstdlib>
 #include <new>
 
+#include "counting_new.hpp"
+
 #include "balsim/error.hpp"
 #include "balsim/io/dispersion_yaml.hpp"
 #include "balsim/io/vehicle_yaml.hpp"
 #include "balsim/studies/montecarlo.hpp"
 
-namespace {
-bool g_counting = false;
-long g_allocations = 0;
-
-void* counted(std::size_t n, std::size_t align = 0) {
-  if (g_counting) ++g_allocations;
-  if (n == 0) n = 1;
-  void* p = align > alignof(std::max_align_t) ? std::aligned_alloc(align, (n + align - 1) / align * align) : std::malloc(n);
-  return p;
-}
-}  // namespace
-
-void* operator new(std::size_t n) {
-  if (void* p = counted(n)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) { return operator new(n); }
-void* operator new(std::size_t n, const std::nothrow_t&) noexcept { return counted(n); }
-void* operator new[](std::size_t n, const std::nothrow_t&) noexcept { return counted(n); }
-void* operator new(std::size_t n, std::align_val_t a) {
-  if (void* p = counted(n, static_cast<std::size_t>(a))) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n, std::align_val_t a) { return operator new(n, a); }
-// GCC warns (-Wmismatched-new-delete) that free() does not match operator new: it does here,
-// both are replaced together.
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
-void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-
 using namespace balsim;
 using namespace balsim::studies;
+using balsim::testing::allocations_in;
 
 namespace {
 const std::string kVehicles = std::string(BALSIM_SOURCE_DIR) + "/vehicles/";
-constexpr std::uint64_t kSamples = 24;  // the brief's N >= 20, a little over
-
-/// Allocations made by f().
-template <class F>
-long allocations_in(F&& f) {
-  const long before = g_allocations;
-  g_counting = true;
-  f();
-  g_counting = false;
-  return g_allocations - before;
-}
+constexpr std::uint64_t kSamples = 24;  // enough for every failure mode to be drawn and undone (below)
 
 /// samples.csv's line as it was formatted before the workspace: a fresh string per number.
 std::string reference_line(std::uint64_t i, const Draw& d, const Outcome& o) {
@@ -117,6 +73,8 @@ void same_drawn_fields(const DispersionSpec& s, const Vehicle& a, const Vehicle&
 
 struct Counts {
   int burnouts = 0, no_ignitions = 0;
+  int cut_samples = 0;  // samples with an early burnout (a cut motor type)
+  long cut_allocations = 0;  // what those and the samples after them allocated
 };
 
 /// Samples 0..kSamples-1 of the study through one workspace: the allocation counts and the
@@ -130,27 +88,23 @@ Counts check_study(const std::string& vehicle, const std::string& dispersions_te
   s.seed = 1;
   const FlightEngine engine(s.run, s.nominal.launch.psi0_rad);
   SampleWorkspace ws(s.spec, s.nominal);
+  Outcome o;
   std::string line;
   Counts c;
+  bool after_cut = false;
   for (std::uint64_t i = 0; i < kSamples; ++i) {
     BOOST_TEST_CONTEXT(name << " sample " << i) {
-      bool invalid = false;
-      long n = allocations_in([&] {
-        draw_sample(s.spec, s.nominal, s.seed, i, ws.draw);
-        try {
-          ws.apply(s.spec, s.nominal);
-        } catch (const InputError&) {
-          invalid = true;  // the exception itself allocates: such a sample is not counted
-        }
-      });
-      BOOST_TEST_REQUIRE(!invalid);  // the shipped specs draw no invalid vehicle in these samples
-      // apply_draw ends with validate(), which the model owns: what it allocates on its own for
-      // this very vehicle is measured apart and is all the window may hold (0 once validate()
-      // allocates nothing for a valid vehicle).
-      const long by_validate = allocations_in([&] { validate(ws.vehicle); });
-      const Outcome o = engine.fly(ws.vehicle);
-      n += allocations_in([&] { format_sample_line(line, i, ws.draw, o); });
-      if (i > 0) BOOST_TEST(n == by_validate);  // the first sample sizes the draw and the line
+      // The whole sample as the runner's worker makes it: draw, apply, fly, format.
+      const long n = allocations_in([&] { sample_line(s, engine, i, ws, o, line); });
+      BOOST_TEST_REQUIRE(o.status != "invalid");  // the shipped specs draw no invalid vehicle here
+      // The first sample sizes the workspace, engine and line. A sample with an early burnout
+      // flies a cut copy of a motor type (apply_draw): its vehicle has another shape, and the
+      // flight may allocate (docs/dispersion.md §2); so may the next sample of the usual shape.
+      const bool cut = ws.vehicle.motor_types.size() != s.nominal.motor_types.size();
+      if (i > 0 && !cut && !after_cut) BOOST_TEST(n == 0);
+      if (cut) ++c.cut_samples;
+      if (i > 0 && (cut || after_cut)) c.cut_allocations += n;
+      after_cut = cut;
 
       // The by-value path: a fresh Draw, a fresh copy of the nominal.
       const Draw d = draw_sample(s.spec, s.nominal, s.seed, i);
@@ -169,9 +123,9 @@ BOOST_AUTO_TEST_CASE(the_counter_counts) {
   // The replaced operator new is the one the library's containers use: a vector that must
   // allocate is seen inside the window, and nothing is counted outside it.
   BOOST_TEST(allocations_in([] { std::vector<double> v(100, 1.0); BOOST_TEST_REQUIRE(v.size() == 100u); }) >= 1);
-  const long before = g_allocations;
+  const long before = balsim::testing::g_allocations;
   { std::vector<double> v(100, 1.0); }
-  BOOST_TEST(g_allocations == before);
+  BOOST_TEST(balsim::testing::g_allocations == before);
 }
 
 BOOST_AUTO_TEST_CASE(robot9) {
@@ -204,4 +158,21 @@ BOOST_AUTO_TEST_CASE(robot9_with_failure_modes_in_most_samples) {
 )", "failures.yaml");
   BOOST_TEST(c.burnouts > 0);
   BOOST_TEST(c.no_ignitions > 0);
+  BOOST_TEST_MESSAGE("early-burnout samples: " << c.cut_samples << " of " << kSamples << ", allocating "
+                     << c.cut_allocations << " in all (with the samples after them)");
+}
+
+BOOST_AUTO_TEST_CASE(robot9_with_no_ignitions_only_allocates_nothing) {
+  // No-ignition failures keep the vehicle's shape (a stage flag), so every sample after the
+  // first must make no allocation: P(no no-ignition in 24 samples of 3 stages) = 0.7^72 < 1e-11.
+  const Counts c = check_study(kVehicles + "robot9_dispersion.yaml", R"(dispersions:
+  parameters:
+    - {path: "motors[0].thrust_factor", normal: {sigma: 0.01}, apply: relative}
+  failures:
+    - {stage: "sustainer 1", no_ignition_probability: 0.3}
+    - {stage: "sustainer 2", no_ignition_probability: 0.3}
+    - {stage: "sustainer 3", no_ignition_probability: 0.3}
+)", "no_ignitions.yaml");
+  BOOST_TEST(c.no_ignitions > 0);
+  BOOST_TEST(c.cut_samples == 0);
 }

@@ -57,7 +57,7 @@ BOOST_AUTO_TEST_CASE(toy_event_from_the_kept_point_is_the_event_without_it) {
   p.sample_dt = 0.25;
   p.state_events.push_back({"half", Direction::Falling, [](double, ConstVec y, const Branch&) { return y[0] - 0.5; },
                             true, {}});
-  p.shared_evaluation = [] { return std::make_unique<KeptDecay>(); };
+  p.shared_evaluation = [](std::unique_ptr<SharedEvaluation>& slot) { slot = std::make_unique<KeptDecay>(); };
   for (const char* table : {"cash-karp-6-4-5", "dormand-prince-7-4-5", "bogacki-shampine-4-2-3", "verner-8-5-6"}) {
     BOOST_TEST_CONTEXT(table) {
       ErkSettings s;
@@ -103,9 +103,9 @@ BOOST_AUTO_TEST_CASE(a_shared_evaluation_that_is_not_the_rhs_and_events_is_rejec
   p.t_end = 1.0;
   p.state_events.push_back({"half", Direction::Falling, [](double, ConstVec y, const Branch&) { return y[0] - 0.5; },
                             true, {}});
-  p.shared_evaluation = [] { return std::make_unique<OffRhs>(); };
+  p.shared_evaluation = [](std::unique_ptr<SharedEvaluation>& slot) { slot = std::make_unique<OffRhs>(); };
   BOOST_CHECK_THROW(integrate_erk(p, ErkSettings{}, {}), std::invalid_argument);
-  p.shared_evaluation = [] { return std::make_unique<OffEvents>(); };
+  p.shared_evaluation = [](std::unique_ptr<SharedEvaluation>& slot) { slot = std::make_unique<OffEvents>(); };
   BOOST_CHECK_THROW(integrate_erk(p, ErkSettings{}, {}), std::invalid_argument);
   ErkSettings off;
   off.share_step_end = false;  // not used: nothing to check

@@ -130,13 +130,15 @@ class ErkStepper final : public Stepper {
   /// The first run creates every ARKODE object; a later run of the same size and event count
   /// (IntegratorSession: one stepper per thread) re-initialises them (ERKStepReInit) instead.
   void start(double t0, ConstVec y0) override {
-    // The step end's rhs serves the root functions there (SharedEvaluation): one per run.
-    shared_.reset();
+    // The step end's rhs serves the root functions there (SharedEvaluation): the problem puts
+    // this run's in shared_ (re-pointing the one a kept stepper already holds).
+    SharedEvaluation* shared = nullptr;
     if (s_.share_step_end && problem_->shared_evaluation) {
-      shared_ = problem_->shared_evaluation();
-      if (shared_) validate_shared_evaluation(*problem_, *shared_, check_);
+      problem_->shared_evaluation(shared_);
+      shared = shared_.get();
+      if (shared) validate_shared_evaluation(*problem_, *shared, check_);
     }
-    cb_.attach(*problem_, *branch_, *guard_, shared_.get());
+    cb_.attach(*problem_, *branch_, *guard_, shared);
     cb_.error = nullptr;
     cb_.message.clear();
     t_ = t0;
@@ -310,7 +312,7 @@ class ErkStepper final : public Stepper {
   }
 
   ErkSettings s_;
-  std::unique_ptr<SharedEvaluation> shared_;  ///< this run's (null: none); before cb_, which points to it
+  std::unique_ptr<SharedEvaluation> shared_;  ///< the last run's (kept for the next); before cb_, which points to it
   std::vector<double> check_;                  ///< validate_shared_evaluation's buffer
   CallbackData cb_;
   double t_ = 0.0, last_good_t_ = 0.0;

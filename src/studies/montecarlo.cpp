@@ -102,27 +102,30 @@ void format_sample_line(std::string& line, std::uint64_t i, const Draw& d, const
   line.push_back('"');
 }
 
-void sample_line(const Study& s, const FlightEngine& engine, std::uint64_t i, SampleWorkspace& ws, std::string& line) {
+void sample_line(const Study& s, const FlightEngine& engine, std::uint64_t i, SampleWorkspace& ws, Outcome& o,
+                 std::string& line) {
   draw_sample(s.spec, s.nominal, s.seed, i, ws.draw);
-  Outcome o;
+  const auto invalid = [&](std::string reason) {
+    o.clear();
+    o.status = "invalid";
+    o.reason = std::move(reason);
+    o.burnout_speed_mps.assign(s.nominal.stages.size(), std::numeric_limits<double>::quiet_NaN());
+  };
   try {
-    o = engine.fly(ws.apply(s.spec, s.nominal));
+    engine.fly(ws.apply(s.spec, s.nominal), o);
   } catch (const InputError& e) {  // a drawn vehicle that is not valid: the sample's outcome
-    o.status = "invalid";
-    o.reason = std::string("the drawn vehicle is invalid: ") + e.what();
-    o.burnout_speed_mps.assign(s.nominal.stages.size(), std::numeric_limits<double>::quiet_NaN());
+    invalid(std::string("the drawn vehicle is invalid: ") + e.what());
   } catch (const std::exception& e) {
-    o.status = "invalid";
-    o.reason = e.what();
-    o.burnout_speed_mps.assign(s.nominal.stages.size(), std::numeric_limits<double>::quiet_NaN());
+    invalid(e.what());
   }
   format_sample_line(line, i, ws.draw, o);
 }
 
 std::string sample_line(const Study& s, const FlightEngine& engine, std::uint64_t i) {
   SampleWorkspace ws(s.spec, s.nominal);
+  Outcome o;
   std::string line;
-  sample_line(s, engine, i, ws, line);
+  sample_line(s, engine, i, ws, o, line);
   return line;
 }
 
@@ -174,9 +177,10 @@ void run_indices(const Study& s, const std::vector<std::uint64_t>& indices, cons
     try {
       const FlightEngine engine(s.run, s.nominal.launch.psi0_rad);  // one per thread
       SampleWorkspace ws(s.spec, s.nominal);                        // likewise
+      Outcome outcome;                                              // its storage reused
       std::string line;
       for (std::size_t k; (k = next.fetch_add(1)) < indices.size();) {
-        sample_line(s, engine, indices[k], ws, line);
+        sample_line(s, engine, indices[k], ws, outcome, line);
         const std::lock_guard<std::mutex> lock(m);
         done.emplace_back(indices[k], std::move(line));
         if (!free_lines.empty()) {

@@ -111,7 +111,7 @@ inline constexpr const char* kRunLimitMessage = "run limit: ";
 /// Hermite interpolant's end slope) and then the root functions at that same point; an object
 /// of this kind computes the rhs and keeps the evaluation, so that the event values there need
 /// no second one (docs/integrators.md, "One evaluation at the step end"). Stateful: the
-/// integrator creates one per run (Problem::shared_evaluation) and decides, by bitwise equality
+/// integrator gets one per run (Problem::shared_evaluation) and decides, by bitwise equality
 /// of (t, y, branch) with the last successful rhs(), when events() may stand in for g_all.
 class SharedEvaluation {
  public:
@@ -138,9 +138,12 @@ struct Problem {
   /// so that integrators, which always need all of them at once, do that work once. Integrators
   /// call `event_values`; `validate_problem` checks the identity at (t0, y0).
   std::function<void(double t, ConstVec y, const Branch& branch, Vec out)> g_all;
-  /// Optional: a new SharedEvaluation for one run (ERKStep uses it unless
-  /// ErkSettings::share_step_end is false; the other integrators do not).
-  std::function<std::unique_ptr<SharedEvaluation>()> shared_evaluation;
+  /// Optional: puts the SharedEvaluation of one run in `slot` (ERKStep uses it unless
+  /// ErkSettings::share_step_end is false; the other integrators do not). A slot that already
+  /// holds one of the problem's own kind (a stepper kept between runs by an IntegratorSession)
+  /// is re-pointed instead of replaced, so that a kept stepper's runs allocate nothing; each
+  /// stepper has its own slot, so runs of one Problem on several threads share no state.
+  std::function<void(std::unique_ptr<SharedEvaluation>& slot)> shared_evaluation;
   double sample_dt = 0.0;               ///< output grid t0 + k·sample_dt (0 → no samples)
   /// For fixed-step methods: is any motor burning on the step that starts at t
   /// (picks dt_burn vs dt_coast). Empty → always the coast step.
