@@ -5,6 +5,8 @@
 #define BOOST_TEST_MODULE dispersion_draws
 #include <boost/test/unit_test.hpp>
 
+#include <limits>
+
 #include <Random123/philox.h>
 
 #include <cmath>
@@ -150,6 +152,16 @@ BOOST_AUTO_TEST_CASE(failure_modes_change_the_vehicle) {
   BOOST_TEST(pc.burnout_time(2) - pc.ignition_time(2) ==
                  0.25 * (pn.burnout_time(2) - pn.ignition_time(2)), boost::test_tools::tolerance(1e-12));
   BOOST_TEST(pc.burnout_time(1) == pn.burnout_time(1));  // the other stages keep their motor
+  // The cut is the stage's burn fraction; the vehicle keeps the nominal's motor types.
+  BOOST_TEST(c.stages[2].burn_fraction == 0.25);
+  BOOST_TEST(c.motor_types.size() == v.motor_types.size());
+  for (const double bad : {0.0, -0.1, 1.5, std::numeric_limits<double>::quiet_NaN()}) {
+    Vehicle w = v;
+    w.stages[2].burn_fraction = bad;
+    BOOST_CHECK_EXCEPTION(validate(w), InputError, [](const InputError& e) {
+      return std::string(e.what()).find("burn_fraction") != std::string::npos;
+    });
+  }
   // With p = 0.5 about half the samples do not ignite; the others all burn out early (q = 1).
   int none = 0;
   for (std::uint64_t i = 0; i < 2000; ++i) {

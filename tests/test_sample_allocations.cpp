@@ -58,6 +58,7 @@ void same_drawn_fields(const DispersionSpec& s, const Vehicle& a, const Vehicle&
   for (std::size_t k = 0; k < a.stages.size(); ++k) {
     BOOST_TEST(a.stages[k].failed == b.stages[k].failed);
     BOOST_TEST(a.stages[k].motor_type == b.stages[k].motor_type);
+    BOOST_TEST(a.stages[k].burn_fraction == b.stages[k].burn_fraction);
   }
   BOOST_TEST_REQUIRE(a.motor_types.size() == b.motor_types.size());
   for (std::size_t k = 0; k < a.motor_types.size(); ++k) {
@@ -73,8 +74,6 @@ void same_drawn_fields(const DispersionSpec& s, const Vehicle& a, const Vehicle&
 
 struct Counts {
   int burnouts = 0, no_ignitions = 0;
-  int cut_samples = 0;  // samples with an early burnout (a cut motor type)
-  long cut_allocations = 0;  // what those and the samples after them allocated
 };
 
 /// Samples 0..kSamples-1 of the study through one workspace: the allocation counts and the
@@ -91,20 +90,12 @@ Counts check_study(const std::string& vehicle, const std::string& dispersions_te
   Outcome o;
   std::string line;
   Counts c;
-  bool after_cut = false;
   for (std::uint64_t i = 0; i < kSamples; ++i) {
     BOOST_TEST_CONTEXT(name << " sample " << i) {
       // The whole sample as the runner's worker makes it: draw, apply, fly, format.
       const long n = allocations_in([&] { sample_line(s, engine, i, ws, o, line); });
       BOOST_TEST_REQUIRE(o.status != "invalid");  // the shipped specs draw no invalid vehicle here
-      // The first sample sizes the workspace, engine and line. A sample with an early burnout
-      // flies a cut copy of a motor type (apply_draw): its vehicle has another shape, and the
-      // flight may allocate (docs/dispersion.md §2); so may the next sample of the usual shape.
-      const bool cut = ws.vehicle.motor_types.size() != s.nominal.motor_types.size();
-      if (i > 0 && !cut && !after_cut) BOOST_TEST(n == 0);
-      if (cut) ++c.cut_samples;
-      if (i > 0 && (cut || after_cut)) c.cut_allocations += n;
-      after_cut = cut;
+      if (i > 0) BOOST_TEST(n == 0);  // the first sample sizes the workspace, engine and line
 
       // The by-value path: a fresh Draw, a fresh copy of the nominal.
       const Draw d = draw_sample(s.spec, s.nominal, s.seed, i);
@@ -112,7 +103,7 @@ Counts check_study(const std::string& vehicle, const std::string& dispersions_te
       same_drawn_fields(s.spec, apply_draw(s.spec, s.nominal, d), ws.vehicle);
       BOOST_TEST(line == reference_line(i, d, o));
       for (const auto& st : ws.vehicle.stages) c.no_ignitions += st.failed ? 1 : 0;
-      c.burnouts += static_cast<int>(ws.vehicle.motor_types.size() - s.nominal.motor_types.size());
+      for (const auto& st : ws.vehicle.stages) c.burnouts += st.burn_fraction < 1.0 ? 1 : 0;
     }
   }
   return c;
@@ -158,8 +149,6 @@ BOOST_AUTO_TEST_CASE(robot9_with_failure_modes_in_most_samples) {
 )", "failures.yaml");
   BOOST_TEST(c.burnouts > 0);
   BOOST_TEST(c.no_ignitions > 0);
-  BOOST_TEST_MESSAGE("early-burnout samples: " << c.cut_samples << " of " << kSamples << ", allocating "
-                     << c.cut_allocations << " in all (with the samples after them)");
 }
 
 BOOST_AUTO_TEST_CASE(robot9_with_no_ignitions_only_allocates_nothing) {
@@ -174,5 +163,5 @@ BOOST_AUTO_TEST_CASE(robot9_with_no_ignitions_only_allocates_nothing) {
     - {stage: "sustainer 3", no_ignition_probability: 0.3}
 )", "no_ignitions.yaml");
   BOOST_TEST(c.no_ignitions > 0);
-  BOOST_TEST(c.cut_samples == 0);
+  BOOST_TEST(c.burnouts == 0);
 }

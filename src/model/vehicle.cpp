@@ -177,6 +177,9 @@ void check_stage(const Stage& s, std::size_t i, std::size_t n_motor_types) {
   non_negative(sub(k, ".plume_drag"), s.plume_drag, "a factor");
   non_negative(sub(k, ".plume_normal"), s.plume_normal, "a factor");
   non_negative(sub(k, ".plume_cp"), s.plume_cp, "a factor");
+  if (!(s.burn_fraction > 0.0 && s.burn_fraction <= 1.0))
+    fail(sub(k, ".burn_fraction"), "got " + message_number(s.burn_fraction) +
+                                       "; expected a fraction of the burn in (0, 1] (a burn of 0 is a failed stage)");
 }
 
 /// A1.4.4: NOROL = 0 and 1 need axisymmetric mass, inertia and aerodynamics; NOROL = 1

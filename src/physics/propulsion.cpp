@@ -66,6 +66,20 @@ std::size_t intpl_segment(const std::vector<double>& tx, double x) noexcept {
 
 }  // namespace
 
+void cut_thrust_table(std::vector<double>& x, std::vector<double>& y, double f) {
+  if (!(f < 1.0)) return;
+  const double tc = f * x.back();
+  const auto hi = std::upper_bound(x.begin(), x.end(), tc) - x.begin();
+  const std::size_t j = std::clamp<std::size_t>(static_cast<std::size_t>(hi), 1, x.size() - 1);
+  const double w = (tc - x[j - 1]) / (x[j] - x[j - 1]);
+  const double yc = y[j - 1] + w * (y[j] - y[j - 1]);
+  const auto keep = static_cast<std::size_t>(std::lower_bound(x.begin(), x.end(), tc) - x.begin());
+  x.resize(keep);
+  y.resize(keep);
+  x.push_back(tc);  // keep < the table's size: within its storage
+  y.push_back(yc);
+}
+
 Propulsion::Propulsion(const Vehicle& v) { assign(v); }
 
 void Propulsion::assign(const Vehicle& v) {
@@ -88,6 +102,10 @@ void Propulsion::assign(const Vehicle& v) {
     }
     s.tau = mt.thrust.x;  // copy-assignment: storage reused
     s.thrust = mt.thrust.y;
+    s.full_points = s.tau.size();
+    cut_thrust_table(s.tau, s.thrust, st.burn_fraction);  // an early burnout (dispersions)
+    s.slope.reserve(s.full_points);  // room for the full table whether this flight cuts it or not
+    s.cum.reserve(s.full_points);
     const std::size_t n = s.tau.size();
     s.slope.resize(n - 1);
     s.cum.assign(n, 0.0);
@@ -290,8 +308,8 @@ std::vector<double> Propulsion::discontinuity_times() const {
 
 void Propulsion::discontinuity_times(std::vector<double>& out) const {
   out.clear();
-  std::size_t most = 0;  // failed stages counted too: the same room for every flight of a shape
-  for (const StageData& s : stages_) most += s.tau.size() + 1;
+  std::size_t most = 0;  // failed stages and full tables counted: the same room for every flight of a shape
+  for (const StageData& s : stages_) most += s.full_points + 1;
   out.reserve(most);
   for (const StageData& s : stages_) {
     if (s.failed) continue;

@@ -70,21 +70,6 @@ std::size_t wind_levels(const DispersionSpec& s, const Vehicle& v) {
   return s.wind.level_sigma_mps > 0.0 ? v.wind.alt_m.size() : 0;
 }
 
-/// Thrust table `t` cut, in place, at table time τ_c = f·τ_last (thrust interpolated at τ_c): the
-/// points before τ_c and the point at τ_c, within the storage the table has.
-void cut_table(Table& t, double f) {
-  const double tc = f * t.x.back();
-  const auto hi = std::upper_bound(t.x.begin(), t.x.end(), tc) - t.x.begin();
-  const std::size_t j = std::clamp<std::size_t>(static_cast<std::size_t>(hi), 1, t.x.size() - 1);
-  const double w = (tc - t.x[j - 1]) / (t.x[j] - t.x[j - 1]);
-  const double yc = t.y[j - 1] + w * (t.y[j] - t.y[j - 1]);
-  const auto keep = static_cast<std::size_t>(std::lower_bound(t.x.begin(), t.x.end(), tc) - t.x.begin());
-  t.x.resize(keep);
-  t.y.resize(keep);
-  t.x.push_back(tc);
-  t.y.push_back(yc);
-}
-
 /// The parameter's accessor: compiled once per study by parse_dispersions, else here.
 ParamAccessor accessor(const Parameter& p, const Vehicle& v) {
   if (p.access) return *p.access;
@@ -211,16 +196,11 @@ Draw nominal_draw(const DispersionSpec& s, const Vehicle& v) {
   return d;
 }
 
-void apply_draw(const DispersionSpec& s, const Vehicle& nominal, const Draw& d, Vehicle& v,
-                std::vector<MotorType>& spare_motors) {
+void apply_draw(const DispersionSpec& s, const Vehicle& nominal, const Draw& d, Vehicle& v) {
   // Restore what an earlier draw changed; copy-assignment keeps every array's storage.
-  while (v.motor_types.size() > nominal.motor_types.size()) {  // earlier burnouts' motor types
-    spare_motors.push_back(std::move(v.motor_types.back()));
-    v.motor_types.pop_back();
-  }
   for (const auto& f : s.failures) {
     v.stages[f.stage].failed = nominal.stages[f.stage].failed;
-    v.stages[f.stage].motor_type = nominal.stages[f.stage].motor_type;
+    v.stages[f.stage].burn_fraction = nominal.stages[f.stage].burn_fraction;
   }
   if (s.wind.active()) v.wind = nominal.wind;
   if (s.atmosphere.temperature_pct || s.atmosphere.pressure_pct) v.atmosphere = nominal.atmosphere;
@@ -270,17 +250,8 @@ void apply_draw(const DispersionSpec& s, const Vehicle& nominal, const Draw& d, 
     const double frac = d.values[c++];
     if (no_ign || frac <= 0.0) {  // a burn of 0 % is no thrust at all: the same as not igniting
       st.failed = true;
-    } else if (frac < 1.0) {  // a private copy of the motor type, its thrust table cut at f·τ_last
-      MotorType m;
-      if (!spare_motors.empty()) {  // an earlier sample's: its storage is reused
-        m = std::move(spare_motors.back());
-        spare_motors.pop_back();
-      }
-      m = v.motor_types[st.motor_type];
-      m.name.append(" (burnout at ").append(std::to_string(frac)).append(")");
-      cut_table(m.thrust, frac);
-      v.motor_types.push_back(std::move(m));
-      st.motor_type = static_cast<int>(v.motor_types.size() - 1);
+    } else if (frac < 1.0) {  // the thrust table cut at f·τ_last (Stage::burn_fraction)
+      st.burn_fraction = frac;
     }
   }
   validate(v);
@@ -288,33 +259,14 @@ void apply_draw(const DispersionSpec& s, const Vehicle& nominal, const Draw& d, 
 
 Vehicle apply_draw(const DispersionSpec& s, const Vehicle& nominal, const Draw& d) {
   Vehicle v = nominal;
-  std::vector<MotorType> spare;
-  apply_draw(s, nominal, d, v, spare);
+  apply_draw(s, nominal, d, v);
   return v;
 }
 
-SampleWorkspace::SampleWorkspace(const DispersionSpec& s, const Vehicle& nominal) : vehicle(nominal) {
-  // Room for one burnout motor type per failure entry, so that neither list ever grows, and a
-  // spare for each whose name and thrust table can hold any failure stage's motor type and the
-  // " (burnout at 0.xxxxxx)" suffix: even a sample's first burnout allocates nothing.
-  vehicle.motor_types.reserve(nominal.motor_types.size() + s.failures.size());
-  spare_motors.reserve(s.failures.size());
-  std::size_t name = 0, points = 0;
-  for (const auto& f : s.failures) {
-    const MotorType& m = nominal.motor_types[static_cast<std::size_t>(nominal.stages[f.stage].motor_type)];
-    name = std::max(name, m.name.size());
-    points = std::max(points, m.thrust.x.size());
-  }
-  for (std::size_t k = 0; k < s.failures.size(); ++k) {
-    MotorType& m = spare_motors.emplace_back();
-    m.name.reserve(name + 32);
-    m.thrust.x.reserve(points);
-    m.thrust.y.reserve(points);
-  }
-}
+SampleWorkspace::SampleWorkspace(const DispersionSpec&, const Vehicle& nominal) : vehicle(nominal) {}
 
 const Vehicle& SampleWorkspace::apply(const DispersionSpec& s, const Vehicle& nominal) {
-  apply_draw(s, nominal, draw, vehicle, spare_motors);
+  apply_draw(s, nominal, draw, vehicle);
   return vehicle;
 }
 

@@ -79,6 +79,11 @@ struct StageReading {
   bool flowing = false;  ///< propellant still flowing on the branch (t_branch < t_ex)
 };
 
+/// A thrust table (x: table time τ [s], y: thrust [N]) cut in place at τ_c = f·τ_last, the
+/// thrust interpolated there: the points before τ_c and the point at τ_c, within the storage the
+/// table has (Stage::burn_fraction, an early burnout). 0 < f ≤ 1; f = 1 leaves the table as it is.
+void cut_thrust_table(std::vector<double>& x, std::vector<double>& y, double f);
+
 class Propulsion {
  public:
   /// Throws InputError (key `stages[i]…` / `motor_types[k]…`) for a bad motor type index or
@@ -169,6 +174,7 @@ class Propulsion {
     StageLayout layout;
     std::vector<double> tau;         ///< table times τ_k [s]
     std::vector<double> thrust;      ///< T_table(τ_k) [N]
+    std::size_t full_points = 0;     ///< the motor type's table length (tau is shorter after an early-burnout cut)
     std::vector<double> slope;       ///< segment slopes [N/s], size n−1
     std::vector<double> cum;         ///< ∫_0^τ_k T_table dτ [N·s]
     double n_motors = 1.0;

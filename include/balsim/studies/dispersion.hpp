@@ -136,13 +136,12 @@ Draw nominal_draw(const DispersionSpec& s, const Vehicle& nominal);
 /// The vehicle a draw describes, written in place into `out`: a copy of `nominal`, or the
 /// vehicle of an earlier apply_draw of the same spec and nominal. It first restores from the
 /// nominal what a draw changes (the dispersed scalars; the wind and atmosphere arrays by
-/// copy-assignment, which keeps their capacity; the failure stages' flags and motor types),
-/// then applies `d`. An early burnout's private motor type is taken from `spare_motors` and
-/// given back there on the next call, so that its name and thrust table keep their storage.
+/// copy-assignment, which keeps their capacity; the failure stages' flags and burn fractions),
+/// then applies `d`. An early burnout is the stage's Stage::burn_fraction (its motor's thrust
+/// table cut at f·τ_last by the propulsion model), so the vehicle keeps the nominal's shape.
 /// Throws InputError when the drawn vehicle is invalid (e.g. a negative mass): the runner
 /// records that as the sample's failure.
-void apply_draw(const DispersionSpec& s, const Vehicle& nominal, const Draw& d, Vehicle& out,
-                std::vector<MotorType>& spare_motors);
+void apply_draw(const DispersionSpec& s, const Vehicle& nominal, const Draw& d, Vehicle& out);
 /// The same on a fresh copy of the nominal, returned by value.
 Vehicle apply_draw(const DispersionSpec& s, const Vehicle& nominal, const Draw& d);
 
@@ -151,7 +150,6 @@ Vehicle apply_draw(const DispersionSpec& s, const Vehicle& nominal, const Draw& 
 struct SampleWorkspace {
   Draw draw;
   Vehicle vehicle;                      ///< the sample's vehicle, written in place
-  std::vector<MotorType> spare_motors;  ///< see apply_draw
   SampleWorkspace(const DispersionSpec& s, const Vehicle& nominal);
   /// apply_draw of `draw` into `vehicle`.
   const Vehicle& apply(const DispersionSpec& s, const Vehicle& nominal);
