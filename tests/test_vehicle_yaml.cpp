@@ -98,7 +98,7 @@ payload: {mass_kg: 1.5, cg: {x_m: 0.3, r_m: 0.02, phi_deg: 180}}
   t = edit(t, "    thrust:\n", "    thrust_factor: 1.02\n    time_factor: 0.98\n    thrust:\n");
   t = edit(t, "    propellant_cg: {x_m: 1.5}\n", "    propellant_cg: {x_m: 1.5}\n    count: 3\n"
               "    theta_deg: 1\n    delta_deg: 2\n    nozzle_torque_m: 0.001\n    plume_drag: 0.8\n"
-              "    plume_normal: 0.9\n    plume_cp: 1.01\n    failed: true\n    name: kick\n");
+              "    plume_normal: 0.9\n    plume_cp: 1.01\n    failed: true\n    burn_fraction: 0.4\n    name: kick\n");
   const Vehicle v = parse_vehicle_yaml(t, "full.yaml", "");
   BOOST_TEST((v.sim.attitude == AttitudeRep::Euler));
   BOOST_TEST(v.sim.dt_coast_s == 0.004);
@@ -119,6 +119,7 @@ payload: {mass_kg: 1.5, cg: {x_m: 0.3, r_m: 0.02, phi_deg: 180}}
   BOOST_TEST(v.motor_types[0].time_factor == 0.98);
   BOOST_TEST(v.stages[0].motor_count == 3);
   BOOST_TEST(v.stages[0].failed);
+  BOOST_TEST(v.stages[0].burn_fraction == 0.4);
   BOOST_TEST(v.stages[0].name == "kick");
   BOOST_TEST(v.stages[0].thrust_delta_rad == deg_to_rad(2.0));
   // ... and all of it survives write → parse unchanged.

@@ -112,6 +112,13 @@ BOOST_AUTO_TEST_CASE(motor_count_outside_1_to_3_is_rejected) {
   bad("    ignition_time_s: 0", "    ignition_time_s: 0\n    count: 0", "count", {"stages[0].count", "got 0"});
 }
 
+BOOST_AUTO_TEST_CASE(burn_fraction_outside_0_to_1_is_rejected) {
+  bad("    ignition_time_s: 0", "    ignition_time_s: 0\n    burn_fraction: 1.5", "burn_fraction",
+      {"stages[0].burn_fraction", "got 1.5", "expected a fraction of the burn in (0, 1]"});
+  bad("    ignition_time_s: 0", "    ignition_time_s: 0\n    burn_fraction: 0", "burn_fraction",
+      {"stages[0].burn_fraction", "got 0", "a burn of 0 is a failed stage"});
+}
+
 BOOST_AUTO_TEST_CASE(more_than_ten_stages_is_rejected) {
   std::string stage = kMinimal.substr(kMinimal.find("  - motor: m1"));
   std::string t = kMinimal;

@@ -206,6 +206,7 @@ inline void same_vehicle(const balsim::Vehicle& a, const balsim::Vehicle& b) {
     BOOST_TEST(sa.plume_normal == sb.plume_normal);
     BOOST_TEST(sa.plume_cp == sb.plume_cp);
     BOOST_TEST(sa.failed == sb.failed);
+    BOOST_TEST(sa.burn_fraction == sb.burn_fraction);
   }
   BOOST_TEST(a.observer.x_m == b.observer.x_m);
   BOOST_TEST(a.observer.y_m == b.observer.y_m);

@@ -116,7 +116,7 @@ void read_stages(MapReader& top, Vehicle& v) {
     MapReader m(ctx, n[i], n[i].Mark(), p, p,
                 {"name", "motor", "count", "ignition_time_s", "thrust_point", "theta_deg",
                  "delta_deg", "case_cg", "propellant_cg", "nozzle_torque_m", "plume_drag",
-                 "plume_normal", "plume_cp", "failed"});
+                 "plume_normal", "plume_cp", "failed", "burn_fraction"});
     Stage s;
     s.name = m.string("name", "stage" + std::to_string(i + 1));
     const std::string motor = m.string("motor", std::nullopt);
@@ -141,6 +141,7 @@ void read_stages(MapReader& top, Vehicle& v) {
     s.plume_normal = m.number("plume_normal", 1.0, "a factor on C_N_alpha while burning");
     s.plume_cp = m.number("plume_cp", 1.0, "a factor on x_cp while burning");
     s.failed = m.boolean("failed", false);
+    s.burn_fraction = m.number("burn_fraction", 1.0, "a fraction of the burn in (0, 1]");
     v.stages.push_back(s);
   }
 }

@@ -231,6 +231,7 @@ void write_vehicle_yaml(const Vehicle& v, std::ostream& out, const std::string& 
     w.num(4, "plume_normal", s.plume_normal);
     w.num(4, "plume_cp", s.plume_cp);
     w.line(4, "failed", s.failed ? "true" : "false");
+    if (s.burn_fraction != 1.0) w.num(4, "burn_fraction", s.burn_fraction);
   }
 
   w.section("observer");

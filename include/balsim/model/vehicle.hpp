@@ -180,8 +180,9 @@ struct Stage {
   double plume_normal = 1.0;   ///< TCCL: factor on C_Nα while burning
   double plume_cp = 1.0;       ///< TCCP: factor on x_ac while burning
   bool failed = false;         ///< stage failure: never ignites
-  /// Early burnout (a dispersion failure mode, not a vehicle-file key): the motor's thrust
-  /// table cut at table time f·τ_last (physics/propulsion.hpp, cut_thrust_table); 1 = full burn.
+  /// Early burnout (the stage key burn_fraction; a dispersion failure mode sets it per sample):
+  /// the motor's thrust table cut at table time f·τ_last (physics/propulsion.hpp,
+  /// cut_thrust_table); 1 = full burn.
   double burn_fraction = 1.0;
 };
 
