@@ -100,6 +100,15 @@ void SixDof::check_launch_state() const {
   std::size_t k = 0;
   for (std::size_t i = 1; i < keys.size(); ++i)
     if (std::abs(keys[i].second) > std::abs(keys[k].second)) k = i;
+  // Deviations so large that the air itself overflows (a pressure of 1e308 %): the file's key.
+  const AtmosphereState& air = fp.atm;
+  if (!(std::isfinite(air.temperature_K) && std::isfinite(air.pressure_Pa) && std::isfinite(air.density_kgpm3) &&
+        std::isfinite(air.sound_speed_mps)))
+    throw InputError("environment.atmosphere_deviations",
+                     "the air at the launch altitude (" + message_number(L.altitude_m) + " m) is not finite: T = " +
+                         message_number(air.temperature_K) + " K, p = " + message_number(air.pressure_Pa) +
+                         " Pa, density = " + message_number(air.density_kgpm3) +
+                         " kg/m^3; expected % deviations that keep the temperature and pressure finite");
   // Only a launch value whose square overflows (> √DBL_MAX ≈ 1.3e154) is named; other causes
   // (e.g. a wind of 1e308) are left to fail in flight (exit 3, docs/models/flight-limits.md).
   if (!(std::abs(keys[k].second) > 1e154)) return;
