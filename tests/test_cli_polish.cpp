@@ -198,15 +198,6 @@ BOOST_AUTO_TEST_CASE(sanity_warnings_and_the_static_margin) {
                       "-60 % in pressure") != std::string::npos, bad);
   const std::string fine = dev_run("dev_ok", "[[0, 50, -50], [5000, -50, 50]]");
   BOOST_TEST(fine.find("atmosphere_deviations") == std::string::npos, fine);
-  // A deviation that makes the air itself overflow is the file's error (exit 2, its line), not a
-  // solver failure at t = 0.
-  const std::string huge = write(d, "dev_huge.yaml", kMinimal + "\nenvironment:\n  atmosphere_deviations: [[0, 0, 1e308]]\n");
-  BOOST_TEST(run("run '" + huge + "' -q --output-dir '" + (d / "dev_huge").string() + "'", d / "dev_huge.log") == 2);
-  const std::string hl = slurp(d / "dev_huge.log");
-  BOOST_TEST(hl.find("dev_huge.yaml:") != std::string::npos, hl);
-  BOOST_TEST(hl.find("environment.atmosphere_deviations: the air at the launch altitude (0 m) is not finite") !=
-                 std::string::npos, hl);
-  BOOST_TEST(!fs::exists(d / "dev_huge" / "trajectory.csv"));
 }
 
 BOOST_AUTO_TEST_CASE(a_time_limited_run_says_apogee_and_impact_were_not_reached) {

@@ -116,22 +116,20 @@ BOOST_AUTO_TEST_CASE(a_wind_of_1e308_is_never_exit_0) {
   BOOST_TEST(summary.find("\"status\": \"solver_failure\"") != std::string::npos, summary);
 }
 
-BOOST_AUTO_TEST_CASE(a_pressure_deviation_of_1e308_percent_is_never_exit_0) {
-  // p = p_std·(1 + 1e306) is infinite from the launch on: the forces are not finite at t = 0,
-  // which the launch keys do not explain, so it fails in flight (docs/models/flight-limits.md).
+BOOST_AUTO_TEST_CASE(a_pressure_deviation_of_1e308_percent_is_the_files_error) {
+  // p = p_std·(1 + 1e306) is infinite from the launch on: the air itself is not finite, which
+  // the deviation row explains — an input error (exit 2) naming it, its line, and no output
+  // (docs/models/flight-limits.md), not a solver failure at t = 0.
   const fs::path d = fresh_dir("runhard", "dp");
   const fs::path v = mk66_with(d, "  gravity: inverse_square\n",
                                "  gravity: inverse_square\n  atmosphere_deviations: [[0, 0, 1e308]]\n");
   const int rc = run_balsim("run '" + v.string() + "' -q --output-dir '" + (d / "out").string() + "'", d / "log");
   const std::string log = slurp(d / "log");
-  BOOST_TEST(rc == 3, log);
-  BOOST_TEST(log.find("aerodynamics") != std::string::npos, log);  // the model that failed is named
-  const std::string summary = slurp(d / "out" / "summary.json");
-  BOOST_TEST(summary.find("\"status\": \"ok\"") == std::string::npos, summary);
-  // The maxima are numbers (null is a non-finite value in summary.json; an event the flight did
-  // not reach, such as rail_exit here, is null by design).
-  BOOST_TEST(summary.find("\"max_mach\": null") == std::string::npos, summary);
-  BOOST_TEST(summary.find("\"max_qbar_pa\": null") == std::string::npos, summary);
+  BOOST_TEST(rc == 2, log);
+  BOOST_TEST(log.find(v.string() + ":") != std::string::npos, log);
+  BOOST_TEST(log.find("environment.atmosphere_deviations: the air at the launch altitude (0 m) is not finite") !=
+                 std::string::npos, log);
+  BOOST_TEST(nothing_written(d / "out"));
 }
 
 BOOST_AUTO_TEST_CASE(a_damping_coefficient_of_1e308_ends_in_flight_as_model_range) {
