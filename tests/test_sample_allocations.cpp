@@ -86,7 +86,7 @@ Counts check_study(const std::string& vehicle, const std::string& dispersions_te
   s.run = study_run_options(StudyIntegrator{});
   s.seed = 1;
   const FlightEngine engine(s.run, s.nominal.launch.psi0_rad);
-  SampleWorkspace ws(s.spec, s.nominal);
+  SampleWorkspace ws(s.nominal);
   Outcome o;
   std::string line;
   Counts c;

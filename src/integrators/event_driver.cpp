@@ -63,7 +63,7 @@ class Driver {
     res_.mode_final = 0;
     buf_.spare_hits.recycle(res_.events);
     if (ws_ != nullptr)  // storage kept between runs (IntegratorSession): room made once
-      buf_.spare_hits.prepare(res_.events, kPreparedEvents, [this](EventHit& h) {
+      buf_.spare_hits.top_up(res_.events, kPreparedEvents, [this](EventHit& h) {
         h.name.reserve(kEventNameRoom);
         h.y.reserve(n_);
       });

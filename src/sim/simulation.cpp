@@ -73,7 +73,7 @@ void clear_result(FlightResult& res, FlightWorkspace::Impl& w) {
   res.row_state.clear();
   res.row_mode.clear();
   w.events.recycle(res.events);
-  if (w.store.keep) w.events.prepare(res.events, kPreparedEvents, [](EventRecord& e) { e.name.reserve(kEventNameRoom); });
+  if (w.store.keep) w.events.top_up(res.events, kPreparedEvents, [](EventRecord& e) { e.name.reserve(kEventNameRoom); });
   FlightSummary& sum = res.summary;
   std::string status = std::move(sum.status), message = std::move(sum.message);
   std::vector<StageSummary> stages = std::move(sum.stages);

@@ -263,7 +263,7 @@ Vehicle apply_draw(const DispersionSpec& s, const Vehicle& nominal, const Draw& 
   return v;
 }
 
-SampleWorkspace::SampleWorkspace(const DispersionSpec&, const Vehicle& nominal) : vehicle(nominal) {}
+SampleWorkspace::SampleWorkspace(const Vehicle& nominal) : vehicle(nominal) {}
 
 const Vehicle& SampleWorkspace::apply(const DispersionSpec& s, const Vehicle& nominal) {
   apply_draw(s, nominal, draw, vehicle);

@@ -91,7 +91,7 @@ Envelope find_envelope(const Vehicle& nominal, const FlightEngine& engine, const
   // Every failure mode alone, at the nominal launch.
   DispersionSpec spec;
   for (std::size_t i = 0; i < nominal.stages.size(); ++i) spec.failures.push_back({i, 0.0, 0.0});
-  SampleWorkspace ws(spec, nominal);
+  SampleWorkspace ws(nominal);
   for (std::size_t i = 0; i < nominal.stages.size(); ++i) {
     for (int mode = -1; mode < 4; ++mode) {
       Draw& d = ws.draw;

@@ -68,7 +68,7 @@ LinearStudy linear_study(const Study& s, const FlightEngine& engine) {
   std::vector<double> mean, sigma;
   moments(s, mean, sigma);
   const std::vector<std::string> names = draw_columns(s.spec, s.nominal);
-  SampleWorkspace ws(s.spec, s.nominal);
+  SampleWorkspace ws(s.nominal);
   const auto fly = [&](const std::vector<double>& q) {
     ws.draw.values = q;  // copy-assignment: the draw's storage is reused
     try {

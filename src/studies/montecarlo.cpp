@@ -121,14 +121,6 @@ void sample_line(const Study& s, const FlightEngine& engine, std::uint64_t i, Sa
   format_sample_line(line, i, ws.draw, o);
 }
 
-std::string sample_line(const Study& s, const FlightEngine& engine, std::uint64_t i) {
-  SampleWorkspace ws(s.spec, s.nominal);
-  Outcome o;
-  std::string line;
-  sample_line(s, engine, i, ws, o, line);
-  return line;
-}
-
 Journal read_journal(const std::filesystem::path& path, const std::string& header, long samples) {
   Journal j;
   j.lines.assign(static_cast<std::size_t>(samples), "");
@@ -176,7 +168,7 @@ void run_indices(const Study& s, const std::vector<std::uint64_t>& indices, cons
   const auto worker = [&] {
     try {
       const FlightEngine engine(s.run, s.nominal.launch.psi0_rad);  // one per thread
-      SampleWorkspace ws(s.spec, s.nominal);                        // likewise
+      SampleWorkspace ws(s.nominal);                        // likewise
       Outcome outcome;                                              // its storage reused
       std::string line;
       for (std::size_t k; (k = next.fetch_add(1)) < indices.size();) {

@@ -174,12 +174,6 @@ std::optional<ParamAccessor> resolve(const Vehicle& v, const std::string& path, 
 
 }  // namespace
 
-std::optional<ParamRef> resolve_parameter(Vehicle& v, const std::string& path, std::string* why) {
-  const auto a = resolve(v, path, why);
-  if (!a) return std::nullopt;
-  return ParamRef{&a->field(v), a->angle()};
-}
-
 std::optional<ParamAccessor> compile_parameter(const Vehicle& v, const std::string& path, std::string* why) {
   return resolve(v, path, why);
 }
@@ -197,9 +191,9 @@ double get_parameter(const Vehicle& v, const std::string& path) {
 
 void set_parameter(Vehicle& v, const std::string& path, double value) {
   std::string why;
-  const auto r = resolve_parameter(v, path, &why);
-  if (!r) throw InputError(path, why);
-  *r->field = r->angle ? deg_to_rad(value) : value;
+  const auto a = compile_parameter(v, path, &why);
+  if (!a) throw InputError(path, why);
+  a->field(v) = a->angle() ? deg_to_rad(value) : value;
 }
 
 }  // namespace balsim::studies

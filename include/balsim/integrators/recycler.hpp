@@ -25,20 +25,12 @@ class Recycler {
       v.pop_back();
     }
   }
-  /// Once, on a recycler that has never held anything (v empty too): makes `n` spare elements,
-  /// each passed to `init` (which reserves their storage), and room for n in v, so that the
-  /// first runs already refill up to n elements without allocating.
-  template <class Init>
-  void prepare(std::vector<T>& v, std::size_t n, Init init) {
-    if (!spare_.empty() || !v.empty()) return;
-    spare_.resize(n);
-    for (T& e : spare_) init(e);
-    v.reserve(n);
-  }
-  /// Once, after the first fill of a kept vector: `extra` more spare elements, each passed to
-  /// `init`, and room in v for them — so that a later run needing more elements than the first
-  /// (a dispersed flight with an event the first did not have) still allocates nothing. They
-  /// are handed out only after every element the last run held.
+  /// Once per recycler: `extra` more spare elements, each passed to `init` (which reserves their
+  /// storage), and room in v for them — called before a kept vector's first fill, so that the
+  /// first runs already fill up to `extra` elements without allocating, or after it, so that a
+  /// later run needing more elements than the first (a dispersed flight with an event the first
+  /// did not have) still allocates nothing. They are handed out only after every element the
+  /// last run held.
   template <class Init>
   void top_up(std::vector<T>& v, std::size_t extra, Init init) {
     if (topped_) return;

@@ -43,17 +43,6 @@ struct Distribution {
 
 enum class Apply { Offset, Relative, Absolute };
 
-/// A resolved reference to one scalar of a Vehicle: the field and the factor from file units
-/// (degrees) to the Vehicle's (radians).
-struct ParamRef {
-  double* field = nullptr;
-  bool angle = false;  ///< the file gives degrees, the Vehicle holds radians
-};
-
-/// The field behind a key path (std::nullopt when the path names no numeric parameter). `why`
-/// receives the reason and the known keys at the failing level.
-std::optional<ParamRef> resolve_parameter(Vehicle& v, const std::string& path, std::string* why = nullptr);
-
 /// A key path resolved once per study: the scalar it names in ANY Vehicle of the shape of the
 /// one it was compiled on (the same motor types and stages up to `index`), reached without a
 /// lookup — a function from (Vehicle, element index) to the field, one per key of the vehicle
@@ -72,7 +61,8 @@ class ParamAccessor {
   std::size_t index_;
   bool angle_;
 };
-/// The accessor of a key path on `v` (std::nullopt and `why` as resolve_parameter).
+/// The accessor of a key path on `v` (std::nullopt when the path names no numeric parameter;
+/// `why` receives the reason and the known keys at the failing level).
 std::optional<ParamAccessor> compile_parameter(const Vehicle& v, const std::string& path, std::string* why = nullptr);
 /// The value of a parameter in file units.
 double get_parameter(const Vehicle& v, const std::string& path);
@@ -150,7 +140,7 @@ Vehicle apply_draw(const DispersionSpec& s, const Vehicle& nominal, const Draw& 
 struct SampleWorkspace {
   Draw draw;
   Vehicle vehicle;                      ///< the sample's vehicle, written in place
-  SampleWorkspace(const DispersionSpec& s, const Vehicle& nominal);
+  explicit SampleWorkspace(const Vehicle& nominal);
   /// apply_draw of `draw` into `vehicle`.
   const Vehicle& apply(const DispersionSpec& s, const Vehicle& nominal);
 };

@@ -58,9 +58,8 @@ std::string resolve_formulation(Vehicle& nominal, const DispersionSpec& spec);
 
 /// The header line of samples.csv (no newline).
 std::string samples_header(const Study& s);
-/// One line of samples.csv for sample i (no newline): draws, flies and formats.
-std::string sample_line(const Study& s, const FlightEngine& engine, std::uint64_t i);
-/// The same into `line`, with the thread's workspace `ws` (built on s.spec, s.nominal): the
+/// One line of samples.csv for sample i (no newline) into `line`: draws, flies and formats,
+/// with the thread's workspace `ws` (built on s.nominal): the
 /// draw, the vehicle, the outcome `o` and the line reuse their storage from one sample to the next.
 void sample_line(const Study& s, const FlightEngine& engine, std::uint64_t i, SampleWorkspace& ws, Outcome& o,
                  std::string& line);
