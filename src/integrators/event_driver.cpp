@@ -42,10 +42,6 @@ bool strictly_beyond(Direction d, double g) noexcept {
   return false;
 }
 
-/// Event hits a driver workspace makes room for at its first run (a flight records 10–30),
-/// and the name length each has room for ("propellant_exhausted:" and a 26-character name).
-constexpr std::size_t kPreparedEvents = 64, kEventNameRoom = 48;
-
 /// What the run functions return once the result is complete (in Driver::res_).
 struct Finished {};
 

@@ -35,13 +35,6 @@ struct ProblemStore {
   Recycler<TimeEvent> spare_time_events;
 };
 
-/// Room for a time event's name ("propellant_exhausted:" and a stage name of up to 26
-/// characters) reserved once per slot, so that names moving between slots from flight to
-/// flight (a failed stage drops its events) need no new storage.
-constexpr std::size_t kEventNameRoom = 48;
-/// Event records a workspace makes room for at its first flight (a flight records 10–30).
-constexpr std::size_t kPreparedEvents = 64;
-
 /// The Problem of a flight of `sys`, built into `p` (and `st`) in place: the vectors keep their
 /// storage, the state events' closures are made once and re-pointed through st.events (a
 /// Problem built on a fresh store is make_problem()'s). p.budget is left to the caller.

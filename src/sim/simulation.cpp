@@ -27,8 +27,6 @@
 namespace balsim {
 
 using sim_detail::build_problem;
-using sim_detail::kEventNameRoom;
-using sim_detail::kPreparedEvents;
 using sim_detail::ProblemStore;
 
 namespace {

@@ -9,10 +9,17 @@
 // caller sets every member of the element next() returns (it holds the old values).
 #pragma once
 
+#include <cstddef>
 #include <utility>
 #include <vector>
 
 namespace balsim {
+
+/// Event records a kept run makes room for at its first run (a flight records 10–30; the
+/// driver's hits, a flight's time events and its event records alike), and the name length each
+/// has room for ("propellant_exhausted:" and a stage name of up to 26 characters), so that names
+/// moving between slots from run to run (a failed stage drops its events) need no new storage.
+inline constexpr std::size_t kPreparedEvents = 64, kEventNameRoom = 48;
 
 template <class T>
 class Recycler {
