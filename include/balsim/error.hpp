@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 namespace balsim {
 
@@ -16,6 +17,15 @@ inline std::string indexed_key(const std::string& key, std::size_t i) {
   std::string s = key;
   s.append("[").append(std::to_string(i)).append("]");
   return s;
+}
+
+/// A key path given as a string (literal) or as a callable that builds it, so that a check on
+/// a hot path builds the key only when it throws (validate() and the models' checks allocate
+/// nothing for a valid vehicle: the dispersion runner validates every sample).
+template <class K>
+std::string key_string(const K& key) {
+  if constexpr (std::is_invocable_v<const K&>) return key();
+  else return std::string(key);
 }
 
 /// A number in a message: `digits` significant digits (printf %.*g; 9 keeps a float's digits).

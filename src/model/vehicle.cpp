@@ -7,7 +7,6 @@
 #include <cmath>
 #include <initializer_list>
 #include <span>
-#include <type_traits>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -20,14 +19,7 @@ namespace {
 
 double deg(double rad) { return rad * (180.0 / std::numbers::pi); }
 
-// Key paths are built only when a check fails (validate() allocates nothing for a valid
-// vehicle: the dispersion runner validates every sample): a key is a string literal, or a
-// callable that returns the std::string.
-template <class K>
-std::string key_string(const K& key) {
-  if constexpr (std::is_invocable_v<const K&>) return key();
-  else return std::string(key);
-}
+// Key paths are built only when a check fails (key_string, balsim/error.hpp).
 /// key + suffix, built on demand.
 template <class K>
 auto sub(const K& key, const char* suffix) {

@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <array>
-#include <type_traits>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -25,11 +24,7 @@ Eigen::Matrix3d point_tensor(const Eigen::Vector3d& p) {
 /// `key`: a string literal, or a callable that builds the key (only when it throws).
 template <class K>
 void require_nonnegative(double value, const K& key) {
-  if constexpr (std::is_invocable_v<const K&>) {
-    if (!(value >= 0.0)) throw InputError(key(), "must be ≥ 0");
-  } else {
-    if (!(value >= 0.0)) throw InputError(key, "must be ≥ 0");
-  }
+  if (!(value >= 0.0)) throw InputError(key_string(key), "must be ≥ 0");
 }
 
 /// n doubles of work space, 0: on the stack for up to 16 (every validated vehicle: at most 10
